@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(skyweave VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SKYWEAVE_NATIVE "Generate code for this CPU (-march=native): Eigen vectorizes with AVX2/FMA" OFF)
+option(SKYWEAVE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SKYWEAVE_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+# Every dependency comes from Debian (see README, "Dependencies").
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+if(SKYWEAVE_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(SKYWEAVE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings as errors for the project's own code; generated IDL code is built without them.
+set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror)
+
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(environment)
+add_subdirectory(uav_agent)
+add_subdirectory(bs_agent)
+add_subdirectory(launcher)
+
+enable_testing()
+add_subdirectory(tests)
+if(SKYWEAVE_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
