@@ -1,0 +1,2 @@
+add_executable(model_bench model_bench.cc)
+target_link_libraries(model_bench PRIVATE skyweave_env_role skyweave_bs_role benchmark::benchmark)

@@ -1,0 +1,77 @@
+// The run configuration: a YAML scenario file (SPEC section 2 keys) plus `--set KEY=VALUE`
+// overrides, validated key by key against one schema (common/io/config_schema.cc). Every bad input
+// is a ConfigError whose message reads
+//   config error: FILE:LINE: KEY: what is wrong (allowed: ...)
+// and the launcher exits 2 on it before it writes anything.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/model/geometry.h"
+#include "common/model/scenario.h"
+
+namespace skyweave {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class ClockMode { kLockstep, kRealtime };
+
+struct ClockConfig {
+  ClockMode mode = ClockMode::kLockstep;
+  double slot_ms = 100.0;  // realtime slot length
+  double stall_s = 30.0;   // lockstep watchdog
+};
+
+struct LatencyConfig {
+  double u2b_ms = 0.0;
+  double u2u_ms = 0.0;
+  double jitter_ms = 0.0;
+};
+
+struct DdsConfig {
+  int domain = 0;
+  std::string transport = "default";  // default | shm | udp
+  std::string discovery_server;       // HOST:PORT, empty = simple discovery
+};
+
+struct Config {
+  Scenario scenario;
+  // policy.waypoints: one list of points per UAV (UAV i uses list i-1; a UAV without a list
+  // hovers).
+  std::vector<std::vector<Vec2>> waypoints;
+  ClockConfig clock;
+  LatencyConfig latency;
+  DdsConfig dds;
+};
+
+// Loads FILE, applies the overrides in order ("KEY=VALUE", VALUE parsed as YAML, e.g.
+// `uavs.count=5`, `bs.position=[0,0]`), validates everything and resolves the scene (random GU
+// layout and start positions drawn from `seed`). Throws ConfigError.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same from YAML text (tests); `source_name` stands for FILE in messages.
+Config parse_config(const std::string& yaml_text, const std::string& source_name,
+                    const std::vector<std::string>& overrides = {});
+
+// The fully resolved configuration as YAML (defaults filled in, GU positions and UAV starts
+// explicit), so that loading it again gives the same Config.
+std::string to_yaml(const Config& config);
+
+// One line per key of the schema, for `skyweave config keys` and the README table.
+struct ConfigKeyDoc {
+  std::string key;
+  std::string default_value;
+  std::string unit;
+  std::string description;
+  std::string type;     // "number", "integer", "string", "[x, y]", ...
+  std::string allowed;  // as in error messages: "> 0", "[1, 1024]", "eda_nf, non_coop, ..."
+};
+const std::vector<ConfigKeyDoc>& config_key_docs();
+
+}  // namespace skyweave

@@ -1,0 +1,77 @@
+#include "common/io/run_directory.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace skyweave {
+namespace {
+
+std::runtime_error io_error(const std::string& what, const std::string& name) {
+  return std::runtime_error(what + " " + name + ": " + std::strerror(errno));
+}
+
+void write_all(int fd, std::string_view data, const std::string& name) {
+  while (!data.empty()) {
+    const ssize_t n = ::write(fd, data.data(), data.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw io_error("cannot write", name);
+    }
+    data.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace
+
+RunDirectory::RunDirectory(std::filesystem::path path) : path_(std::move(path)) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(path_, ec)) {
+    if (!fs::is_directory(path_, ec) || !fs::is_empty(path_, ec)) {
+      throw std::runtime_error("output directory " + path_.string() +
+                               " exists and is not empty; choose another --out");
+    }
+  } else if (!fs::create_directories(path_, ec)) {
+    throw std::runtime_error("cannot create output directory " + path_.string() + ": " +
+                             ec.message());
+  }
+}
+
+void RunDirectory::write_file(const std::string& name, std::string_view content) const {
+  const std::string final_name = (path_ / name).string();
+  const std::string tmp_name = final_name + ".tmp";
+  const int fd = ::open(tmp_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw io_error("cannot create", tmp_name);
+  try {
+    write_all(fd, content, tmp_name);
+    if (::fdatasync(fd) != 0) throw io_error("cannot sync", tmp_name);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  if (std::rename(tmp_name.c_str(), final_name.c_str()) != 0) {
+    throw io_error("cannot rename to", final_name);
+  }
+}
+
+RunDirectory::AppendFile::AppendFile(const std::filesystem::path& file) : name_(file.string()) {
+  fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw io_error("cannot open", name_);
+}
+
+RunDirectory::AppendFile::~AppendFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RunDirectory::AppendFile::append(std::string_view block) {
+  write_all(fd_, block, name_);
+  if (::fdatasync(fd_) != 0) throw io_error("cannot sync", name_);
+}
+
+}  // namespace skyweave

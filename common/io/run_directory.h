@@ -1,0 +1,43 @@
+// The run directory of SPEC section 7. Nothing in it is ever torn: whole files are written to a
+// temporary name and renamed; the CSVs grow by whole blocks of complete lines, each one write()
+// followed by fdatasync, so a killed run keeps every episode it finished.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace skyweave {
+
+class RunDirectory {
+ public:
+  // Creates `path` (and parents). Throws std::runtime_error when it cannot, or when `path` exists
+  // and is not an empty directory (a run never overwrites another run's results).
+  explicit RunDirectory(std::filesystem::path path);
+
+  const std::filesystem::path& path() const { return path_; }
+
+  // Writes `content` to NAME through NAME.tmp + rename.
+  void write_file(const std::string& name, std::string_view content) const;
+
+  // A file that grows by whole blocks.
+  class AppendFile {
+   public:
+    AppendFile(const std::filesystem::path& file);
+    ~AppendFile();
+    AppendFile(const AppendFile&) = delete;
+    AppendFile& operator=(const AppendFile&) = delete;
+    void append(std::string_view block);
+
+   private:
+    int fd_ = -1;
+    std::string name_;
+  };
+
+  AppendFile open_append(const std::string& name) const { return AppendFile(path_ / name); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace skyweave

@@ -1,0 +1,65 @@
+#include "common/io/summary.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace skyweave {
+
+std::optional<Percentiles> percentiles(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  auto rank = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+    return values[std::clamp<std::size_t>(k, 1, values.size()) - 1];
+  };
+  return Percentiles{rank(0.50), rank(0.99)};
+}
+
+namespace {
+nlohmann::json to_json(const std::optional<Percentiles>& p) {
+  if (!p) return nullptr;
+  return {{"p50", p->p50}, {"p99", p->p99}};
+}
+}  // namespace
+
+std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>& episodes) {
+  nlohmann::ordered_json j;
+  j["mode"] = run.mode;
+  j["clock"] = run.clock;
+  j["uavs"] = run.uavs;
+  j["episodes"] = run.episodes;
+  j["seed"] = run.seed;
+  j["wall_s"] = run.wall_s;
+  j["slots_per_s"] = run.wall_s > 0 ? static_cast<double>(run.slots) / run.wall_s : 0.0;
+
+  const std::size_t tail = std::max<std::size_t>(1, episodes.size() / 10);
+  double reward_sum = 0.0, completion_sum = 0.0, delivered = 0.0, workload = 0.0;
+  int completed = 0;
+  for (std::size_t e = 0; e < episodes.size(); ++e) {
+    if (e + tail >= episodes.size()) reward_sum += episodes[e].reward_total();
+    if (episodes[e].completion_slot >= 0) completion_sum += episodes[e].completion_slot, ++completed;
+    delivered += static_cast<double>(episodes[e].delivered_bits);
+    workload += static_cast<double>(episodes[e].delivered_bits + episodes[e].remaining_bits);
+  }
+  j["final_reward_mean"] =
+      episodes.empty() ? nlohmann::json(nullptr) : nlohmann::json(reward_sum / static_cast<double>(tail));
+  j["completion_slot_mean"] =
+      completed ? nlohmann::json(completion_sum / completed) : nlohmann::json(nullptr);
+  j["delivered_fraction"] = workload > 0 ? nlohmann::json(delivered / workload) : nlohmann::json(nullptr);
+  j["topics"] = nullptr;
+  j["slot_latency_us"] = to_json(run.slot_latency_us);
+  j["report_age_ms"] = to_json(run.report_age_ms);
+  j["rss_mb_max"] = run.rss_mb_max;
+  return j.dump(2) + "\n";
+}
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace skyweave

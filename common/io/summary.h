@@ -1,0 +1,43 @@
+// summary.json of the run directory (SPEC section 7). Figures only a distributed run can measure
+// (topics, report ages) stay null in `skyweave sim`.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/model/episode_stats.h"
+
+namespace skyweave {
+
+struct Percentiles {
+  double p50 = 0.0;
+  double p99 = 0.0;
+};
+
+// p50 and p99 (nearest rank) of `values`; nullopt when empty.
+std::optional<Percentiles> percentiles(std::vector<double> values);
+
+struct RunSummary {
+  std::string mode;   // sim | swarm
+  std::string clock;  // lockstep | realtime
+  int uavs = 0;
+  int episodes = 0;
+  std::uint64_t seed = 0;
+  double wall_s = 0.0;
+  long long slots = 0;
+  std::optional<Percentiles> slot_latency_us;
+  std::optional<Percentiles> report_age_ms;
+  double rss_mb_max = 0.0;
+};
+
+// The JSON text; reward, completion and delivery figures come from the episodes:
+// final_reward_mean = mean reward_total over the last tenth of the episodes (at least one),
+// completion_slot_mean over the completed episodes (null if none),
+// delivered_fraction = sum delivered / sum (delivered + remaining).
+std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>& episodes);
+
+// Peak resident set size of this process, in MiB.
+double peak_rss_mb();
+
+}  // namespace skyweave

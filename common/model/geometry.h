@@ -1,0 +1,28 @@
+// Plane and space vectors of the scenario (SPEC section 2: SI units, UAVs at fixed altitude H).
+#pragma once
+
+#include <cmath>
+
+namespace skyweave {
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+
+  friend Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+  friend Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+  friend Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+  friend bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
+  double norm() const { return std::hypot(x, y); }
+};
+
+// Horizontal distance between two ground projections.
+inline double horizontal_distance(Vec2 a, Vec2 b) { return (a - b).norm(); }
+
+// 3-D distance between two points at heights ha and hb above their projections a and b.
+inline double distance_3d(Vec2 a, double ha, Vec2 b, double hb) {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = ha - hb;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+}  // namespace skyweave

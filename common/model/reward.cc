@@ -1,0 +1,28 @@
+#include "common/model/reward.h"
+
+#include "common/model/energy.h"
+
+namespace skyweave {
+
+void reward(const Scenario& s, WorldState& w) {
+  constexpr double kMbit = 1e6;
+  const double energy_scale = propulsion_power_w(s.propulsion, 0.0) * s.slot.total_s();
+  const std::size_t n = w.uavs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    int close = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      // Equal altitude: the horizontal distance is the 3-D distance.
+      if (j != i && horizontal_distance(w.uavs[i].position, w.uavs[j].position) < s.safety.d_min_m) {
+        ++close;
+      }
+    }
+    UavSlotOutcome& out = w.last[i];
+    out.safety_violations = close;
+    out.reward = s.reward.g1 * (-out.energy_j / energy_scale) +
+                 s.reward.g2 * (static_cast<double>(out.sent_bits) / kMbit) +
+                 s.reward.g3 * (static_cast<double>(out.sensed_bits) / kMbit) -
+                 s.safety.penalty * close;
+  }
+}
+
+}  // namespace skyweave

@@ -1,0 +1,114 @@
+// `skyweave`: the launcher. Subcommands: sim (one process, no DDS), config (keys, resolve);
+// swarm, bench, plot and the experiments arrive with their issues. Exit codes: 0 done,
+// 1 runtime failure, 2 bad command line or configuration (nothing written).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/io/config.h"
+#include "launcher/sim_run.h"
+#include "uav_agent/scripted_policy.h"
+
+namespace {
+
+using namespace skyweave;
+
+// The options every run command shares (SPEC section 7: the run is repeatable from them).
+struct RunArgs {
+  std::string config_path;
+  std::vector<std::string> sets;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> uavs;
+  int episodes = 1;
+  std::string out;
+};
+
+void add_run_options(CLI::App& cmd, RunArgs& a) {
+  cmd.add_option("--config", a.config_path, "scenario YAML (default: the paper's defaults)");
+  cmd.add_option("--set", a.sets, "override a config key, KEY=VALUE (repeatable)");
+  cmd.add_option("--seed", a.seed, "seed (overrides the config's `seed`)");
+  cmd.add_option("--uavs", a.uavs, "number of UAVs (overrides `uavs.count`)");
+  cmd.add_option("--episodes", a.episodes, "episodes to run")->check(CLI::PositiveNumber);
+  cmd.add_option("--out", a.out, "run directory to write (default: runs/<command>-<time>)");
+}
+
+Config load(const RunArgs& a) {
+  std::vector<std::string> sets = a.sets;
+  if (a.seed) sets.push_back("seed=" + std::to_string(*a.seed));
+  if (a.uavs) sets.push_back("uavs.count=" + std::to_string(*a.uavs));
+  if (a.config_path.empty()) return parse_config("{}", "<defaults>", sets);
+  return load_config(a.config_path, sets);
+}
+
+std::string default_out(const char* command) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return std::string("runs/") + command + "-" + stamp;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"skyweave: multi-UAV data collection with BO-enhanced MADDPG over DDS"};
+  app.require_subcommand(1);
+
+  RunArgs sim_args;
+  SimOptions sim;
+  auto* sim_cmd = app.add_subcommand("sim", "run the env, UAV and BS roles in one process (no DDS)");
+  add_run_options(*sim_cmd, sim_args);
+  sim_cmd->add_option("--policy", sim.policy, "scripted trajectory policy")
+      ->check(CLI::IsMember(scripted_policy_names()));
+
+  auto* config_cmd = app.add_subcommand("config", "inspect configuration");
+  config_cmd->require_subcommand(1);
+  auto* keys_cmd = config_cmd->add_subcommand("keys", "list every config key (markdown table)");
+  RunArgs resolve_args;
+  auto* resolve_cmd =
+      config_cmd->add_subcommand("resolve", "print the fully resolved configuration as YAML");
+  resolve_cmd->add_option("--config", resolve_args.config_path, "scenario YAML");
+  resolve_cmd->add_option("--set", resolve_args.sets, "override a config key, KEY=VALUE");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+
+  try {
+    if (*sim_cmd) {
+      const Config config = load(sim_args);
+      sim.episodes = sim_args.episodes;
+      sim.out_dir = sim_args.out.empty() ? default_out("sim") : sim_args.out;
+      run_sim(config, sim);
+      std::cout << "run directory: " << sim.out_dir << "\n";
+    } else if (*keys_cmd) {
+      std::cout << "| key | default | unit | meaning |\n|---|---|---|---|\n";
+      for (const auto& k : config_key_docs()) {
+        std::cout << "| `" << k.key << "` | " << k.default_value << " | " << k.unit << " | "
+                  << k.description << " |\n";
+      }
+    } else if (*resolve_cmd) {
+      std::cout << to_yaml(load(resolve_args));
+    }
+  } catch (const ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,34 @@
+#include "launcher/progress.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace skyweave {
+
+Progress::Progress(int total_episodes)
+    : total_(total_episodes), tty_(::isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+
+Progress::~Progress() {
+  if (tty_) std::fputc('\n', stderr);
+}
+
+void Progress::episode_done(int done, long long slots, double last_reward) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0 ? static_cast<double>(slots) / elapsed : 0.0;
+  const double eta = done > 0 ? elapsed / done * (total_ - done) : 0.0;
+  if (tty_) {
+    const int width = 30, filled = total_ > 0 ? width * done / total_ : width;
+    std::fprintf(stderr, "\r[%.*s%*s] episode %d/%d  %.0f slots/s  ETA %02d:%02d  reward %.2f ",
+                 filled, "##############################", width - filled, "", done, total_, rate,
+                 static_cast<int>(eta) / 60, static_cast<int>(eta) % 60, last_reward);
+    std::fflush(stderr);
+  } else {
+    spdlog::info("episode {}/{}: reward {:.3f}, {:.0f} slots/s, ETA {:.0f} s", done, total_,
+                 last_reward, rate, eta);
+  }
+}
+
+}  // namespace skyweave

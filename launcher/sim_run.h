@@ -1,0 +1,21 @@
+// `skyweave sim`: the env, UAV and BS roles wired in one process, no DDS (SPEC section 1). The
+// reference that the distributed run must equal, and the fast path for training.
+#pragma once
+
+#include <string>
+
+#include "common/io/config.h"
+
+namespace skyweave {
+
+struct SimOptions {
+  std::string policy = "hover";  // hover | random | waypoints
+  int episodes = 1;
+  std::string out_dir;
+};
+
+// Runs the episodes and writes the run directory. Throws std::runtime_error on I/O failure and
+// std::invalid_argument on a bad option.
+void run_sim(const Config& config, const SimOptions& options);
+
+}  // namespace skyweave
