@@ -1,0 +1,29 @@
+// The tail every formation strategy of SPEC section 4 shares: assign the sub-channels of the
+// chosen hops (channel_allocator.h), compare with the formation in force and version the result.
+#pragma once
+
+#include <vector>
+
+#include "common/formation/formation.h"
+#include "common/formation/status.h"
+#include "common/formation/strategy.h"
+#include "common/model/scenario.h"
+
+namespace skyweave {
+
+// The formation of `hops` with channels assigned by the costs in `scores`; `changed` when its
+// hops or channels differ from `current`, and then version = current.version + 1 (else the
+// version of `current`). Asserts eq. (1) and the no-cycle rule (Formation::check).
+FormationDecision decide_with_hops(const Scenario& s, const std::vector<UavStatus>& status,
+                                   const Formation& current, const Formation& hops,
+                                   FormationScores scores);
+
+// `current` kept as it is (EDA-NF between re-formings): unchanged, same version.
+FormationDecision keep_formation(const Scenario& s, const Formation& current,
+                                 FormationScores scores);
+
+// Whether UAV `sender` may send to UAV `relay` under `hops`: a different, alive UAV, and the link
+// would not close a relay cycle.
+bool can_relay(const std::vector<UavStatus>& status, const Formation& hops, int sender, int relay);
+
+}  // namespace skyweave
