@@ -1,0 +1,151 @@
+#include "common/io/config_resolve.h"
+
+#include <string>
+#include <utility>
+
+#include "common/util/rng.h"
+
+namespace skyweave {
+namespace {
+
+constexpr std::uint64_t kGuLayoutStream = 1;
+constexpr std::uint64_t kUavStartStream = 2;
+
+std::string count_text(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+void check_area(const ConfigDraft& d) {
+  const Area& a = d.config.scenario.area;
+  if (!(a.x_max_m > a.x_min_m)) {
+    config_fail(d.origins.at("area.x_max_m"), "area.x_max_m",
+                format_number(a.x_max_m) + " is not greater than area.x_min_m",
+                "> " + format_number(a.x_min_m));
+  }
+  if (!(a.y_max_m > a.y_min_m)) {
+    config_fail(d.origins.at("area.y_max_m"), "area.y_max_m",
+                format_number(a.y_max_m) + " is not greater than area.y_min_m",
+                "> " + format_number(a.y_min_m));
+  }
+}
+
+void check_inside(const Area& a, const LocatedPoint& p) {
+  if (a.contains(p.point)) return;
+  config_fail(p.origin, p.key,
+              std::string(p.origin.is_default ? "the default " : "") + format_point(p.point) +
+                  " is outside the area",
+              "x in [" + format_number(a.x_min_m) + ", " + format_number(a.x_max_m) + "], y in [" +
+                  format_number(a.y_min_m) + ", " + format_number(a.y_max_m) + "]");
+}
+
+Vec2 uniform_point(const Area& a, Rng& rng) {
+  const double x = rng.uniform(a.x_min_m, a.x_max_m);
+  const double y = rng.uniform(a.y_min_m, a.y_max_m);
+  return {x, y};
+}
+
+std::vector<Vec2> resolve_uav_start(const ConfigDraft& d) {
+  const Scenario& s = d.config.scenario;
+  const auto count = static_cast<std::size_t>(s.uavs.count);
+  if (d.uav_start_mode == "same") return std::vector<Vec2>(count, d.bs_position.point);
+  std::vector<Vec2> start;
+  if (d.uav_start_mode == "random") {
+    Rng rng = Rng::stream(s.seed, kUavStartStream);
+    for (std::size_t i = 0; i < count; ++i) start.push_back(uniform_point(s.area, rng));
+    return start;
+  }
+  if (d.uav_start.size() != count) {
+    config_fail(d.origins.at("uavs.start"), "uavs.start",
+                count_text(d.uav_start.size(), "point") + " for " + count_text(count, "UAV"),
+                "a list of uavs.count = " + std::to_string(count) + " [x, y] points, same, random");
+  }
+  for (const auto& p : d.uav_start) {
+    check_inside(s.area, p);
+    start.push_back(p.point);
+  }
+  return start;
+}
+
+std::vector<Vec2> resolve_gu_positions(const ConfigDraft& d) {
+  const Scenario& s = d.config.scenario;
+  std::vector<Vec2> positions;
+  if (!d.given("gus.positions")) {
+    Rng rng = Rng::stream(s.seed, kGuLayoutStream);
+    for (int i = 0; i < d.gu_count; ++i) positions.push_back(uniform_point(s.area, rng));
+    return positions;
+  }
+  const std::size_t n = d.gu_positions.size();
+  if (d.given("gus.layout")) {
+    config_fail(d.origins.at("gus.layout"), "gus.layout", "given together with gus.positions",
+                "only one of gus.layout and gus.positions");
+  }
+  if (n < 1 || n > static_cast<std::size_t>(kMaxGroundUsers)) {
+    config_fail(d.origins.at("gus.positions"), "gus.positions",
+                "a list of " + count_text(n, "point"),
+                "a list of 1 to " + std::to_string(kMaxGroundUsers) + " [x, y] points");
+  }
+  if (d.given("gus.count") && static_cast<std::size_t>(d.gu_count) != n) {
+    config_fail(d.origins.at("gus.count"), "gus.count",
+                std::to_string(d.gu_count) + " does not match the " + count_text(n, "point") +
+                    " of gus.positions",
+                "absent or " + std::to_string(n));
+  }
+  for (const auto& p : d.gu_positions) {
+    check_inside(s.area, p);
+    positions.push_back(p.point);
+  }
+  return positions;
+}
+
+std::vector<GroundUser> resolve_gus(const ConfigDraft& d) {
+  const std::vector<Vec2> positions = resolve_gu_positions(d);
+  if (d.gu_data_bits_is_list && d.gu_data_bits.size() != positions.size()) {
+    config_fail(
+        d.origins.at("gus.data_bits"), "gus.data_bits",
+        "a list of " + count_text(d.gu_data_bits.size(), "value") + " for " +
+            count_text(positions.size(), "GU"),
+        "one integer > 0, or a list of " + std::to_string(positions.size()) + " integers > 0");
+  }
+  std::vector<GroundUser> gus;
+  for (std::size_t m = 0; m < positions.size(); ++m) {
+    gus.push_back({positions[m], d.gu_data_bits[d.gu_data_bits_is_list ? m : 0]});
+  }
+  return gus;
+}
+
+std::vector<std::vector<Vec2>> resolve_waypoints(const ConfigDraft& d) {
+  const Scenario& s = d.config.scenario;
+  const auto count = static_cast<std::size_t>(s.uavs.count);
+  if (d.waypoints.size() > count) {
+    config_fail(d.origins.at("policy.waypoints"), "policy.waypoints",
+                count_text(d.waypoints.size(), "list") + " for " + count_text(count, "UAV"),
+                "at most uavs.count = " + std::to_string(count) + " lists");
+  }
+  std::vector<std::vector<Vec2>> waypoints;
+  for (const auto& list : d.waypoints) {
+    waypoints.emplace_back();
+    for (const auto& p : list) {
+      check_inside(s.area, p);
+      waypoints.back().push_back(p.point);
+    }
+  }
+  return waypoints;
+}
+
+}  // namespace
+
+Config resolve_config(ConfigDraft draft) {
+  check_area(draft);
+  check_inside(draft.config.scenario.area, draft.bs_position);
+  std::vector<Vec2> start = resolve_uav_start(draft);
+  std::vector<GroundUser> gus = resolve_gus(draft);
+  std::vector<std::vector<Vec2>> waypoints = resolve_waypoints(draft);
+  Config config = std::move(draft.config);
+  config.scenario.bs.position = draft.bs_position.point;
+  config.scenario.uavs.start = std::move(start);
+  config.scenario.gus = std::move(gus);
+  config.waypoints = std::move(waypoints);
+  return config;
+}
+
+}  // namespace skyweave
