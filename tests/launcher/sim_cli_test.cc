@@ -45,7 +45,13 @@ TEST(SimCli, SameSeedGivesByteIdenticalCsvsAndAnotherSeedDifferent) {
 // Splits one CSV line into fields.
 std::vector<std::string> fields(const std::string& line) {
   std::vector<std::string> out(1);
-  for (char c : line) c == ',' ? out.emplace_back() : out.back().push_back(c);
+  for (char c : line) {
+    if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back().push_back(c);
+    }
+  }
   return out;
 }
 
