@@ -74,7 +74,13 @@ std::string format_number(double v) {
 }
 
 std::string format_point(Vec2 p) {
-  return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
+  // Appends rather than `"(" + ...`: GCC 12 at -O3 reports a false -Wrestrict on the latter.
+  std::string out = "(";
+  out += format_number(p.x);
+  out += ", ";
+  out += format_number(p.y);
+  out += ')';
+  return out;
 }
 
 std::string describe_node(const YAML::Node& node) {

@@ -4,13 +4,16 @@
 
 namespace skyweave {
 
-double NodePositions::distance(int a, int b) const {
+double NodePositions::distance_sq(int a, int b) const {
   const Vec2 pa = a == kBaseStation ? bs : uav[a - 1];
   const Vec2 pb = b == kBaseStation ? bs : uav[b - 1];
-  const double ha = a == kBaseStation ? bs_height_m : uav_height_m;
-  const double hb = b == kBaseStation ? bs_height_m : uav_height_m;
-  return distance_3d(pa, ha, pb, hb);
+  const double dz = (a == kBaseStation ? bs_height_m : uav_height_m) -
+                    (b == kBaseStation ? bs_height_m : uav_height_m);
+  const double dx = pa.x - pb.x, dy = pa.y - pb.y;
+  return dx * dx + dy * dy + dz * dz;
 }
+
+double NodePositions::distance(int a, int b) const { return std::sqrt(distance_sq(a, b)); }
 
 NodePositions node_positions(const Scenario& s, const std::vector<Vec2>& uav_positions) {
   return NodePositions{s.bs.position, s.bs.height_m, s.uavs.altitude_m, uav_positions};
@@ -19,6 +22,12 @@ NodePositions node_positions(const Scenario& s, const std::vector<Vec2>& uav_pos
 namespace {
 double path_gain(const Scenario& s, const RadioConstants& rc, double distance_m) {
   return rc.beta0 * std::pow(distance_m, -s.radio.path_loss_exponent);
+}
+// beta0 d^-alpha from the squared distance; the paper's alpha = 2 needs neither sqrt nor pow,
+// which is most of the cost of the O(N^2 K) interference sum.
+double path_gain_sq(const Scenario& s, const RadioConstants& rc, double distance_sq) {
+  const double alpha = s.radio.path_loss_exponent;
+  return alpha == 2.0 ? rc.beta0 / distance_sq : rc.beta0 * std::pow(distance_sq, -0.5 * alpha);
 }
 }  // namespace
 
@@ -47,7 +56,7 @@ std::vector<double> link_rates_bps(const Scenario& s, const RadioConstants& rc,
     if (!active[i - 1] || li.channels == 0) continue;
     const int j = li.next_hop;
     const double per_channel_w = rc.uav_tx_w / channel_count(li.channels);
-    const double signal = per_channel_w * path_gain(s, rc, nodes.distance(i, j));
+    const double signal = per_channel_w * path_gain_sq(s, rc, nodes.distance_sq(i, j));
     for (int k = 1; k <= s.radio.subchannels; ++k) {
       if (!has_channel(li.channels, k)) continue;
       double interference = 0.0;  // I_{j,i}^k of eq. (2)
@@ -55,7 +64,7 @@ std::vector<double> link_rates_bps(const Scenario& s, const RadioConstants& rc,
         const Link& lm = formation.link(m);
         if (m == i || !active[m - 1] || !has_channel(lm.channels, k)) continue;
         interference += rc.uav_tx_w / channel_count(lm.channels) *
-                        path_gain(s, rc, nodes.distance(m, j));
+                        path_gain_sq(s, rc, nodes.distance_sq(m, j));
       }
       rates[i - 1] += s.radio.bandwidth_hz * std::log2(1.0 + signal / (rc.noise_w + interference));
     }

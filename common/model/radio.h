@@ -19,6 +19,7 @@ struct NodePositions {
   std::vector<Vec2> uav;  // index i-1 for UAV id i
 
   double distance(int a, int b) const;
+  double distance_sq(int a, int b) const;
 };
 
 NodePositions node_positions(const Scenario& s, const std::vector<Vec2>& uav_positions);

@@ -8,13 +8,14 @@ void reward(const Scenario& s, WorldState& w) {
   constexpr double kMbit = 1e6;
   const double energy_scale = propulsion_power_w(s.propulsion, 0.0) * s.slot.total_s();
   const std::size_t n = w.uavs.size();
+  const double d_min_sq = s.safety.d_min_m * s.safety.d_min_m;
   for (std::size_t i = 0; i < n; ++i) {
     int close = 0;
     for (std::size_t j = 0; j < n; ++j) {
-      // Equal altitude: the horizontal distance is the 3-D distance.
-      if (j != i && horizontal_distance(w.uavs[i].position, w.uavs[j].position) < s.safety.d_min_m) {
-        ++close;
-      }
+      // Equal altitude: the horizontal distance is the 3-D distance. Squared, to spare the
+      // O(N^2) square roots.
+      const Vec2 d = w.uavs[i].position - w.uavs[j].position;
+      if (j != i && d.x * d.x + d.y * d.y < d_min_sq) ++close;
     }
     UavSlotOutcome& out = w.last[i];
     out.safety_violations = close;

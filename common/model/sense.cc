@@ -8,9 +8,12 @@
 namespace skyweave {
 
 bool in_coverage(const Scenario& s, const RadioConstants& rc, Vec2 uav, Vec2 gu) {
-  if (horizontal_distance(uav, gu) > s.coverage.radius_m) return false;
-  const double d = distance_3d(uav, s.uavs.altitude_m, gu, 0.0);
-  return snr(s, rc, rc.gu_tx_w, d) >= rc.min_g2u_snr;
+  // Squared distances first: this runs for every (UAV, GU) pair of every slot.
+  const Vec2 d = uav - gu;
+  const double horizontal_sq = d.x * d.x + d.y * d.y;
+  if (horizontal_sq > s.coverage.radius_m * s.coverage.radius_m) return false;
+  const double distance = std::sqrt(horizontal_sq + s.uavs.altitude_m * s.uavs.altitude_m);
+  return snr(s, rc, rc.gu_tx_w, distance) >= rc.min_g2u_snr;
 }
 
 std::int64_t covered_gu_bits(const Scenario& s, const RadioConstants& rc, const WorldState& w,
