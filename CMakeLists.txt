@@ -38,6 +38,7 @@ include_directories(${PROJECT_SOURCE_DIR})
 
 add_subdirectory(idl)
 add_subdirectory(common)
+add_subdirectory(common/transport)
 add_subdirectory(environment)
 add_subdirectory(uav_agent)
 add_subdirectory(bs_agent)

@@ -1,0 +1,48 @@
+// The port between a role's logic and a transport (SPEC section 1, STYLE section 3): a role is a
+// single-threaded reactive state machine; it gets every message of the topics it subscribes to
+// through on_message and answers through Port::publish. Two transports implement the wiring:
+// in-process (`skyweave sim`, one thread, FIFO) and Fast DDS (`skyweave swarm`, one process per
+// role). A role's outputs must depend only on the messages it received, never on their
+// interleaving, so both give identical results in lockstep.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "common/transport/message.h"
+
+namespace skyweave {
+
+using WallClock = std::chrono::steady_clock;
+
+struct PublishOptions {
+  // Emulated link latency (`latency.*`): the DDS adapter holds the sample back this long.
+  double delay_ms = 0.0;
+};
+
+class Port {
+ public:
+  virtual ~Port() = default;
+  virtual void publish(const Message& m, const PublishOptions& options = {}) = 0;
+};
+
+class Role {
+ public:
+  virtual ~Role() = default;
+  // "env", "bs", "uav 3", "launcher": names processes in errors and metrics.
+  virtual std::string name() const = 0;
+  virtual TopicSet subscriptions() const = 0;
+  // Called once when the transport is ready (every expected peer matched).
+  virtual void start(Port& out) = 0;
+  virtual void on_message(const Message& m, Port& out) = 0;
+  // Realtime clock: the next wall-clock time the role wants on_deadline (nullopt: none).
+  virtual std::optional<WallClock::time_point> next_deadline() const { return std::nullopt; }
+  virtual void on_deadline(WallClock::time_point /*now*/, Port& /*out*/) {}
+  // The run is over for this role; its transport may shut down.
+  virtual bool finished() const = 0;
+  // In lockstep, what the role is waiting for ("the action of uav 2"); for stall errors.
+  virtual std::string waiting_for() const { return {}; }
+};
+
+}  // namespace skyweave
