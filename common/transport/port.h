@@ -6,7 +6,7 @@
 // interleaving, so both give identical results in lockstep.
 #pragma once
 
-#include <chrono>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -14,7 +14,11 @@
 
 namespace skyweave {
 
-using WallClock = std::chrono::steady_clock;
+// Time in ns as the transport tells it: CLOCK_REALTIME over DDS (comparable between processes
+// and, with NTP, hosts: report ages are differences of these), a virtual clock in-process (so a
+// realtime run with emulated latency is deterministic in `skyweave sim`). Roles never read a clock
+// themselves; they ask their port.
+using TimeNs = std::int64_t;
 
 struct PublishOptions {
   // Emulated link latency (`latency.*`): the DDS adapter holds the sample back this long.
@@ -25,6 +29,7 @@ class Port {
  public:
   virtual ~Port() = default;
   virtual void publish(const Message& m, const PublishOptions& options = {}) = 0;
+  virtual TimeNs now() const = 0;
 };
 
 class Role {
@@ -36,9 +41,9 @@ class Role {
   // Called once when the transport is ready (every expected peer matched).
   virtual void start(Port& out) = 0;
   virtual void on_message(const Message& m, Port& out) = 0;
-  // Realtime clock: the next wall-clock time the role wants on_deadline (nullopt: none).
-  virtual std::optional<WallClock::time_point> next_deadline() const { return std::nullopt; }
-  virtual void on_deadline(WallClock::time_point /*now*/, Port& /*out*/) {}
+  // Realtime clock: the next time (Port::now() scale) the role wants on_deadline (nullopt: none).
+  virtual std::optional<TimeNs> next_deadline() const { return std::nullopt; }
+  virtual void on_deadline(TimeNs /*now*/, Port& /*out*/) {}
   // The run is over for this role; its transport may shut down.
   virtual bool finished() const = 0;
   // In lockstep, what the role is waiting for ("the action of uav 2"); for stall errors.
