@@ -30,21 +30,12 @@ std::string slots_csv_header() {
          "channels,reward,cost_c,balance_b,action_src\n";
 }
 
-void append_slot_rows(int episode, const WorldState& w, const FormationScores& scores,
-                      const std::vector<const char*>& action_src, std::string& out) {
-  auto it = std::back_inserter(out);
-  for (std::size_t i = 0; i < w.uavs.size(); ++i) {
-    const int id = static_cast<int>(i) + 1;
-    const UavState& u = w.uavs[i];
-    const UavSlotOutcome& o = w.last[i];
-    const Link& link = w.formation.link(id);
-    const double cost = i < scores.cost.size() ? scores.cost[i] : 0.0;
-    const double balance = i < scores.balance.size() ? scores.balance[i] : 0.0;
-    fmt::format_to(it, "{},{},{},{:.3f},{:.3f},{},{:.3f},{:.3f},{},{},{},{},{:.6f},{:.6g},{:.6g},{}\n",
-                   episode, w.slot - 1, id, u.position.x, u.position.y, u.buffer_bits, o.energy_j,
-                   u.battery_j, o.sensed_bits, o.sent_bits, link.next_hop,
-                   format_channels(link.channels), o.reward, cost, balance, action_src[i]);
-  }
+void append_slot_row(int episode, int slot, const SlotRecord& r, std::string& out) {
+  fmt::format_to(std::back_inserter(out),
+                 "{},{},{},{:.3f},{:.3f},{},{:.3f},{:.3f},{},{},{},{},{:.6f},{:.6g},{:.6g},{}\n",
+                 episode, slot, r.uav, r.x, r.y, r.buffer_bits, r.energy_j, r.battery_j,
+                 r.sensed_bits, r.sent_bits, r.next_hop, format_channels(r.channels), r.reward,
+                 r.cost_c, r.balance_b, r.action_src);
 }
 
 }  // namespace skyweave

@@ -2,20 +2,31 @@
 // locale-free formats so that equal runs give byte-identical files.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
-#include "common/formation/status.h"
+#include "common/formation/formation.h"
 #include "common/model/episode_stats.h"
-#include "common/model/world_state.h"
 
 namespace skyweave {
+
+// One row of slots.csv: UAV `uav` at the end of slot `slot`.
+struct SlotRecord {
+  int uav = 0;
+  double x = 0.0, y = 0.0;
+  std::int64_t buffer_bits = 0;
+  double energy_j = 0.0, battery_j = 0.0;
+  std::int64_t sensed_bits = 0, sent_bits = 0;
+  int next_hop = 0;
+  ChannelMask channels = 0;
+  double reward = 0.0, cost_c = 0.0, balance_b = 0.0;
+  std::string action_src;  // actor | bo | script
+};
 
 std::string episodes_csv_header(int uav_count);
 void append_episode_row(const EpisodeStats& e, std::string& out);
 
 std::string slots_csv_header();
-// One row per UAV for the slot just stepped (w.slot - 1). `action_src[i]` is actor|bo|script.
-void append_slot_rows(int episode, const WorldState& w, const FormationScores& scores,
-                      const std::vector<const char*>& action_src, std::string& out);
+void append_slot_row(int episode, int slot, const SlotRecord& r, std::string& out);
 
 }  // namespace skyweave

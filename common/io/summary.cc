@@ -49,10 +49,20 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["completion_slot_mean"] =
       completed ? nlohmann::json(completion_sum / completed) : nlohmann::json(nullptr);
   j["delivered_fraction"] = workload > 0 ? nlohmann::json(delivered / workload) : nlohmann::json(nullptr);
-  j["topics"] = nullptr;
+  if (run.topics.empty()) {
+    j["topics"] = nullptr;
+  } else {
+    for (const auto& [name, mb] : run.topics) {
+      j["topics"][name] = {{"messages", mb.first}, {"bytes", mb.second}};
+    }
+  }
   j["slot_latency_us"] = to_json(run.slot_latency_us);
   j["report_age_ms"] = to_json(run.report_age_ms);
+  j["report_age_slots"] = to_json(run.report_age_slots);
   j["rss_mb_max"] = run.rss_mb_max;
+  j["rejected"] = nlohmann::json::object();
+  for (const auto& [reason, n] : run.rejected) j["rejected"][reason] = n;
+  j["formations_on_stale_reports"] = run.formations_on_stale_reports;
   return j.dump(2) + "\n";
 }
 

@@ -2,6 +2,8 @@
 // (topics, report ages) stay null in `skyweave sim`.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +30,13 @@ struct RunSummary {
   long long slots = 0;
   std::optional<Percentiles> slot_latency_us;
   std::optional<Percentiles> report_age_ms;
+  std::optional<Percentiles> report_age_slots;
   double rss_mb_max = 0.0;
+  // Per topic name: messages and bytes written, summed over the processes (empty in `sim`).
+  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> topics;
+  // Rejected samples by reason, summed over the processes.
+  std::map<std::string, std::uint64_t> rejected;
+  std::uint64_t formations_on_stale_reports = 0;
 };
 
 // The JSON text; reward, completion and delivery figures come from the episodes:

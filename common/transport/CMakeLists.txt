@@ -1,7 +1,7 @@
-# Transport-neutral pieces (messages, port, topology, in-process bus) and the Fast DDS adapter.
+# Transport-neutral pieces (messages, port, topology, in-process bus, common/protocol) and the Fast DDS adapter.
 # Only dds/ includes Fast DDS headers.
 file(GLOB transport_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/inprocess/*.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/inprocess/*.cc ${PROJECT_SOURCE_DIR}/common/protocol/*.cc)
 add_library(skyweave_transport STATIC ${transport_sources})
 target_compile_options(skyweave_transport PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave_transport PUBLIC skyweave_msg skyweave_common)

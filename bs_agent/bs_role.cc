@@ -1,0 +1,127 @@
+#include "bs_agent/bs_role.h"
+
+#include "common/protocol/formation_msg.h"
+#include "common/protocol/metrics.h"
+#include "common/transport/topology.h"
+
+namespace skyweave {
+
+BsRole::BsRole(const Config& config, std::string run_id)
+    : config_(config), run_id_(std::move(run_id)), formation_(config.scenario),
+      view_(config.scenario.uavs.count) {}
+
+void BsRole::on_message(const Message& m, Port& out) {
+  if (finished_) return;
+  if (const auto* s = std::get_if<msg::SlotStart>(&m)) return on_slot(*s, out);
+  if (const auto* s = std::get_if<msg::Status>(&m)) return on_status(*s, out);
+}
+
+SlotId BsRole::next_to_decide() const {
+  if (current_ && config_.clock.mode == ClockMode::kRealtime) return *current_;
+  return decided_ ? SlotId{decided_->episode, decided_->slot + 1} : SlotId{};
+}
+
+void BsRole::on_slot(const msg::SlotStart& s, Port& out) {
+  if (s.run_id() != run_id_) return rejects_.reject("wrong_run");
+  if (s.run_end()) {
+    msg::Metrics final = final_metrics(run_id_, "bs", rejects_);
+    add_counter(final, "formations_on_stale_reports", stale_formations_);
+    add_sample(final, "report_age_ms", report_age_ms_);
+    add_sample(final, "report_age_slots", report_age_slots_);
+    out.publish(final);
+    finished_ = true;
+    return;
+  }
+  if (config_.clock.mode != ClockMode::kRealtime) return;
+  const SlotId id{s.episode(), s.slot()};
+  if (current_ && id <= *current_) return rejects_.reject("stale_slot");
+  current_ = id;
+  slot_start_ns_ = out.now();
+  if (all_reports_of(id)) decide(id, out);
+}
+
+void BsRole::on_status(const msg::Status& s, Port& out) {
+  const Scenario& sc = config_.scenario;
+  if (s.run_id() != run_id_) return rejects_.reject("wrong_run");
+  if (s.uav() < 1 || s.uav() > sc.uavs.count) return rejects_.reject("unknown_uav");
+  const SlotId id{s.episode(), s.slot()};
+  Report& r = view_[s.uav() - 1];
+  // Lockstep takes exactly the slot to decide next (or the first slot of the next episode, when
+  // the env ended the episode early); realtime any report newer than the one it holds.
+  const SlotId next = next_to_decide();
+  const bool realtime = config_.clock.mode == ClockMode::kRealtime;
+  if (realtime ? (r.present && id <= r.slot) : (decided_ && id <= *decided_)) {
+    return rejects_.reject("stale_slot");
+  }
+  if (id != next && !(decided_ ? is_successor(*decided_, id) : false) && !(realtime && id < next)) {
+    return rejects_.reject("future_slot");
+  }
+  if (!all_finite(s.x(), s.y(), s.energy_j())) return rejects_.reject("non_finite");
+  if (!sc.area.contains({s.x(), s.y()}) || s.buffer_bits() < 0 ||
+      s.buffer_bits() > sc.uavs.buffer_bits || s.covered_gu_bits() < 0 || s.energy_j() < 0) {
+    return rejects_.reject("out_of_range");
+  }
+  if (!realtime && r.present && r.slot == id) return rejects_.reject("duplicate");
+  r = Report{UavStatus{s.uav(), {s.x(), s.y()}, s.buffer_bits(), s.energy_j(),
+                       s.covered_gu_bits(), s.alive()},
+             id, static_cast<TimeNs>(s.sent_ns()), true};
+  if (!realtime || current_) {
+    const SlotId target = realtime ? *current_ : id;
+    if ((!decided_ || target > *decided_) && all_reports_of(target)) decide(target, out);
+  }
+}
+
+bool BsRole::all_reports_of(SlotId id) const {
+  for (const Report& r : view_) {
+    if (!r.present || r.slot != id) return false;
+  }
+  return true;
+}
+
+std::optional<TimeNs> BsRole::next_deadline() const {
+  if (finished_ || config_.clock.mode != ClockMode::kRealtime || !current_) return std::nullopt;
+  if (decided_ && *decided_ >= *current_) return std::nullopt;
+  return slot_start_ns_ + static_cast<TimeNs>(config_.clock.slot_ms * 0.5e6);
+}
+
+void BsRole::on_deadline(TimeNs, Port& out) {
+  if (current_ && (!decided_ || *current_ > *decided_)) decide(*current_, out);
+}
+
+void BsRole::decide(SlotId id, Port& out) {
+  if (id.slot == 0) formation_.reset();  // every episode starts unformed
+  const Scenario& sc = config_.scenario;
+  std::vector<UavStatus> status(view_.size());
+  bool stale = false;
+  for (std::size_t i = 0; i < view_.size(); ++i) {
+    const Report& r = view_[i];
+    if (r.present && r.slot.episode == id.episode) {
+      status[i] = r.status;
+      report_age_ms_.push_back(static_cast<double>(out.now() - r.sent_ns) / 1e6);
+      report_age_slots_.push_back(static_cast<double>(id.slot - r.slot.slot));
+      stale = stale || r.slot < id;
+    } else {
+      // No report of this episode yet: the BS knows only the scenario's start.
+      status[i] = UavStatus{static_cast<int>(i) + 1, sc.uavs.start[i], 0, 0.0, 0, true};
+      stale = true;
+    }
+  }
+  if (stale) ++stale_formations_;
+  msg::FormationUpdate f = formation_update(formation_.decide(status), run_id_, id.episode, id.slot);
+  f.stale_reports(stale ? 1 : 0);
+  out.publish(f);
+  decided_ = id;
+}
+
+std::string BsRole::waiting_for() const {
+  std::string missing;
+  const SlotId next = next_to_decide();
+  for (std::size_t i = 0; i < view_.size(); ++i) {
+    if (view_[i].present && view_[i].slot == next) continue;
+    missing += (missing.empty() ? "the status of " : ", ") + uav_name(static_cast<int>(i) + 1);
+  }
+  return missing + " (episode " + std::to_string(next.episode) + ", slot " +
+         std::to_string(next.slot) + ")";
+}
+
+}  // namespace skyweave

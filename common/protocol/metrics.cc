@@ -1,0 +1,32 @@
+#include "common/protocol/metrics.h"
+
+#include "common/io/summary.h"
+
+namespace skyweave {
+
+msg::Metrics final_metrics(const std::string& run_id, const std::string& source,
+                           const RejectCounter& rejects) {
+  msg::Metrics m;
+  m.run_id() = run_id;
+  m.source() = source;
+  m.kind(msg::MetricsKind::FINAL);
+  for (const auto& [reason, n] : rejects.counts()) add_counter(m, "rejected." + reason, n);
+  add_counter(m, "rss_kb", static_cast<std::uint64_t>(peak_rss_mb() * 1024.0));
+  return m;
+}
+
+void add_counter(msg::Metrics& m, const std::string& name, std::uint64_t value) {
+  msg::Counter c;
+  c.name() = name;
+  c.value(value);
+  m.counters().push_back(c);
+}
+
+void add_sample(msg::Metrics& m, const std::string& name, std::vector<double> values) {
+  msg::Sample s;
+  s.name() = name;
+  s.values(std::move(values));
+  m.samples().push_back(std::move(s));
+}
+
+}  // namespace skyweave

@@ -1,0 +1,18 @@
+// Building the metrics topic's FINAL sample of a role: its rejection counts and its samples
+// (latencies, report ages). Shared by every role so summary.json reads them alike.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/protocol/gate.h"
+#include "common/transport/message.h"
+
+namespace skyweave {
+
+msg::Metrics final_metrics(const std::string& run_id, const std::string& source,
+                           const RejectCounter& rejects);
+void add_counter(msg::Metrics& m, const std::string& name, std::uint64_t value);
+void add_sample(msg::Metrics& m, const std::string& name, std::vector<double> values);
+
+}  // namespace skyweave

@@ -1,0 +1,200 @@
+#include "environment/env_role.h"
+
+#include <cmath>
+
+#include "common/protocol/formation_msg.h"
+#include "common/protocol/metrics.h"
+#include "common/protocol/records.h"
+#include "common/transport/topology.h"
+
+namespace skyweave {
+
+EnvRole::EnvRole(const Config& config, std::string run_id, int episodes)
+    : config_(config),
+      run_id_(std::move(run_id)),
+      episodes_(episodes),
+      env_(config.scenario),
+      actions_(config.scenario.uavs.count) {}
+
+void EnvRole::start(Port& out) {
+  episode_ = 0;
+  env_.reset();
+  stats_ = begin_episode(0, config_.scenario.uavs.count);
+  begin_slot(out);
+}
+
+void EnvRole::begin_slot(Port& out) {
+  const SlotId id = current();
+  msg::SlotStart start;
+  start.run_id() = run_id_;
+  start.episode(id.episode);
+  start.slot(id.slot);
+  start.clock(config_.clock.mode == ClockMode::kLockstep ? msg::ClockMode::LOCKSTEP
+                                                          : msg::ClockMode::REALTIME);
+  start.run_end(false);
+  start.sent_ns(static_cast<std::uint64_t>(out.now()));
+  out.publish(start);
+
+  const WorldState& w = env_.state();
+  const std::vector<UavStatus> status = env_.status_reports();
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    msg::Observation o;
+    o.run_id() = run_id_;
+    o.episode(id.episode);
+    o.slot(id.slot);
+    o.uav(static_cast<std::uint16_t>(i + 1));
+    o.x(status[i].position.x);
+    o.y(status[i].position.y);
+    o.buffer_bits(status[i].buffer_bits);
+    o.battery_j(w.uavs[i].battery_j);
+    o.energy_j(status[i].energy_j);
+    o.covered_gu_bits(status[i].covered_gu_bits);
+    o.sensed_bits(w.last[i].sensed_bits);
+    o.alive(status[i].alive);
+    o.reward(w.last[i].reward);
+    o.done(false);
+    o.next_hop(static_cast<std::uint16_t>(w.formation.next_hop(static_cast<int>(i) + 1)));
+    out.publish(o);
+  }
+  for (auto& a : actions_) a.reset();
+  formation_.reset();
+  slot_start_ns_ = out.now();
+}
+
+void EnvRole::on_message(const Message& m, Port& out) {
+  if (finished_) return;
+  if (const auto* a = std::get_if<msg::UavAction>(&m)) on_action(*a, out);
+  if (const auto* f = std::get_if<msg::FormationUpdate>(&m)) on_formation(*f, out);
+}
+
+void EnvRole::on_action(const msg::UavAction& a, Port& out) {
+  const int n = config_.scenario.uavs.count;
+  const SlotId id{a.episode(), a.slot()};
+  if (a.run_id() != run_id_) return rejects_.reject("wrong_run");
+  if (a.uav() < 1 || a.uav() > n) return rejects_.reject("unknown_uav");
+  if (id < current()) return rejects_.reject("stale_slot");
+  if (id > current()) return rejects_.reject("future_slot");
+  if (!all_finite(a.ax(), a.ay())) return rejects_.reject("non_finite");
+  if (std::fabs(a.ax()) > 1.0 || std::fabs(a.ay()) > 1.0 || a.hop() < -1 || a.hop() > n) {
+    return rejects_.reject("out_of_range");
+  }
+  auto& slot = actions_[a.uav() - 1];
+  if (slot) return rejects_.reject("duplicate");
+  slot = a;
+  try_step(out);
+}
+
+void EnvRole::on_formation(const msg::FormationUpdate& f, Port& out) {
+  const SlotId id{f.episode(), f.slot()};
+  const bool lockstep = config_.clock.mode == ClockMode::kLockstep;
+  if (f.run_id() != run_id_) return rejects_.reject("wrong_run");
+  // Realtime takes the newest formation that is not ahead of the slot; lockstep exactly this one.
+  if (id > current()) return rejects_.reject("future_slot");
+  if (lockstep ? id < current()
+               : (id.episode != current().episode ||
+                  (have_formation_ && id <= last_formation_slot_))) {
+    return rejects_.reject("stale_slot");
+  }
+  if (lockstep && formation_) return rejects_.reject("duplicate");
+  std::string why;
+  if (!read_formation(f, config_.scenario.uavs.count, config_.scenario.radio.subchannels, &why)) {
+    return rejects_.reject("bad_formation");
+  }
+  formation_ = f;
+  try_step(out);
+}
+
+void EnvRole::try_step(Port& out) {
+  if (config_.clock.mode != ClockMode::kLockstep || !formation_) return;
+  for (const auto& a : actions_) {
+    if (!a) return;
+  }
+  step(out);
+}
+
+std::optional<TimeNs> EnvRole::next_deadline() const {
+  if (finished_ || config_.clock.mode != ClockMode::kRealtime) return std::nullopt;
+  return slot_start_ns_ + static_cast<TimeNs>(config_.clock.slot_ms * 1e6);
+}
+
+void EnvRole::on_deadline(TimeNs, Port& out) {
+  if (!finished_) step(out);
+}
+
+void EnvRole::step(Port& out) {
+  const int n = config_.scenario.uavs.count;
+  const SlotId id = current();
+  if (formation_) {
+    std::string why;
+    env_.apply_formation(*read_formation(*formation_, n, config_.scenario.radio.subchannels, &why));
+    last_formation_ = *formation_;
+    last_formation_slot_ = {formation_->episode(), formation_->slot()};
+    have_formation_ = true;
+  }
+  // Only a formation decided for this very slot counts as a change of Phi at this slot.
+  const bool changed = formation_ && formation_->changed() && id.slot > 0;
+  std::vector<Action> actions(n);
+  std::vector<msg::ActionSource> sources(n, msg::ActionSource::SCRIPT);
+  for (int i = 0; i < n; ++i) {
+    if (actions_[i]) {
+      actions[i] = {actions_[i]->ax(), actions_[i]->ay()};
+      sources[i] = actions_[i]->source();
+    }
+  }
+  env_.step(actions);
+  record_slot(env_.state(), changed, stats_);
+
+  const FormationScores scores = have_formation_ ? read_scores(last_formation_) : FormationScores{};
+  msg::Metrics rows;
+  rows.run_id() = run_id_;
+  rows.source() = "env";
+  rows.kind(msg::MetricsKind::SLOT);
+  rows.episode(id.episode);
+  rows.slot(id.slot);
+  for (int i = 1; i <= n; ++i) rows.rows().push_back(slot_row(env_.state(), i, scores, sources[i - 1]));
+  out.publish(rows);
+  slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
+
+  if (env_.episode_over()) {
+    finish_episode(env_.state(), stats_);
+    msg::Metrics episode;
+    episode.run_id() = run_id_;
+    episode.source() = "env";
+    episode.kind(msg::MetricsKind::EPISODE);
+    episode.episode(id.episode);
+    episode.episode_row(episode_row(stats_));
+    out.publish(episode);
+    if (++episode_ == episodes_) return end_run(out);
+    env_.reset();
+    have_formation_ = false;
+    stats_ = begin_episode(episode_, n);
+  }
+  begin_slot(out);
+}
+
+void EnvRole::end_run(Port& out) {
+  msg::Metrics final = final_metrics(run_id_, "env", rejects_);
+  add_sample(final, "slot_latency_us", slot_latency_us_);
+  out.publish(final);
+  msg::SlotStart end;
+  end.run_id() = run_id_;
+  end.episode(static_cast<std::uint32_t>(episode_));
+  end.slot(0);
+  end.run_end(true);
+  end.sent_ns(static_cast<std::uint64_t>(out.now()));
+  out.publish(end);
+  finished_ = true;
+}
+
+std::string EnvRole::waiting_for() const {
+  std::string missing;
+  for (std::size_t i = 0; i < actions_.size(); ++i) {
+    if (actions_[i]) continue;
+    missing += (missing.empty() ? "the action of " : ", ") + uav_name(static_cast<int>(i) + 1);
+  }
+  if (!formation_) missing += std::string(missing.empty() ? "" : "; ") + "the formation from bs";
+  const SlotId id = current();
+  return missing + " (episode " + std::to_string(id.episode) + ", slot " + std::to_string(id.slot) + ")";
+}
+
+}  // namespace skyweave

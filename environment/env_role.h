@@ -1,0 +1,64 @@
+// The environment role over the port (SPEC sections 3, 6): publishes each slot's start and every
+// UAV's observation, collects the UAVs' actions and the BS's formation for that slot, steps the
+// model and publishes the slot's rows on the metrics topic.
+// lockstep: steps when every action and the formation of the slot are in; realtime: steps at the
+// slot deadline (`clock.slot_ms`) with what arrived (a missing action = hover, a missing formation
+// = the last one).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/io/config.h"
+#include "common/model/episode_stats.h"
+#include "common/protocol/gate.h"
+#include "common/transport/port.h"
+#include "environment/environment.h"
+
+namespace skyweave {
+
+class EnvRole final : public Role {
+ public:
+  EnvRole(const Config& config, std::string run_id, int episodes);
+
+  std::string name() const override { return "env"; }
+  TopicSet subscriptions() const override {
+    return topic_bit(Topic::kAction) | topic_bit(Topic::kFormation);
+  }
+  void start(Port& out) override;
+  void on_message(const Message& m, Port& out) override;
+  std::optional<TimeNs> next_deadline() const override;
+  void on_deadline(TimeNs now, Port& out) override;
+  bool finished() const override { return finished_; }
+  std::string waiting_for() const override;
+
+  const RejectCounter& rejects() const { return rejects_; }
+
+ private:
+  void on_action(const msg::UavAction& a, Port& out);
+  void on_formation(const msg::FormationUpdate& f, Port& out);
+  void begin_slot(Port& out);
+  void try_step(Port& out);
+  void step(Port& out);
+  void end_run(Port& out);
+  SlotId current() const { return {static_cast<std::uint32_t>(episode_), static_cast<std::uint32_t>(env_.state().slot)}; }
+
+  const Config& config_;
+  std::string run_id_;
+  int episodes_;
+  Environment env_;
+  int episode_ = 0;
+  EpisodeStats stats_;
+  std::vector<std::optional<msg::UavAction>> actions_;  // this slot's, index i-1
+  std::optional<msg::FormationUpdate> formation_;        // this slot's
+  msg::FormationUpdate last_formation_;                  // realtime fallback and scores
+  SlotId last_formation_slot_{};
+  bool have_formation_ = false;
+  TimeNs slot_start_ns_ = 0;
+  std::vector<double> slot_latency_us_;
+  RejectCounter rejects_;
+  bool finished_ = false;
+};
+
+}  // namespace skyweave

@@ -1,0 +1,109 @@
+#include "launcher/collector.h"
+
+#include "common/io/csv.h"
+#include "common/protocol/records.h"
+
+namespace skyweave {
+
+Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions options)
+    : config_(config),
+      run_(run),
+      options_(std::move(options)),
+      episodes_csv_(run.path() / "episodes.csv"),
+      slots_csv_(run.path() / "slots.csv") {
+  run_.write_file("config.yaml", to_yaml(config_));
+  episodes_csv_.append(episodes_csv_header(config_.scenario.uavs.count));
+  slots_csv_.append(slots_csv_header());
+  if (options_.progress) progress_.emplace(options_.episodes);
+}
+
+void Collector::on_message(const Message& m, Port&) {
+  const auto* metrics = std::get_if<msg::Metrics>(&m);
+  if (!metrics || finished_) return;
+  switch (metrics->kind()) {
+    case msg::MetricsKind::SLOT: return on_slot_rows(*metrics);
+    case msg::MetricsKind::EPISODE: return on_episode(*metrics);
+    case msg::MetricsKind::FINAL: return on_final(*metrics);
+  }
+}
+
+void Collector::on_slot_rows(const msg::Metrics& m) {
+  for (const msg::SlotRow& row : m.rows()) {
+    append_slot_row(static_cast<int>(m.episode()), static_cast<int>(m.slot()), slot_record(row), rows_);
+  }
+  ++slots_;
+}
+
+void Collector::on_episode(const msg::Metrics& m) {
+  // The env publishes an episode's slot rows before its episode row on one reliable writer, so
+  // this episode's rows are all in rows_.
+  slots_csv_.append(rows_);
+  rows_.clear();
+  const EpisodeStats e = episode_stats(static_cast<int>(m.episode()), m.episode_row());
+  std::string row;
+  append_episode_row(e, row);
+  episodes_csv_.append(row);
+  episodes_.push_back(e);
+  if (progress_) progress_->episode_done(static_cast<int>(episodes_.size()), slots_, e.reward_total());
+}
+
+void Collector::on_final(const msg::Metrics& m) {
+  const std::string source = m.source().to_string();
+  if (finals_.count(source)) return;
+  finals_.insert(source);
+  auto& mine = counters_[source];
+  for (const msg::Counter& c : m.counters()) mine[c.name().to_string()] += c.value();
+  for (const msg::Sample& s : m.samples()) {
+    auto& merged = samples_[s.name().to_string()];
+    merged.insert(merged.end(), s.values().begin(), s.values().end());
+  }
+  bool all = true;
+  for (const auto& s : options_.sources) all = all && finals_.count(s);
+  if (all) {
+    finished_ = true;
+    progress_.reset();  // ends the progress line
+  }
+}
+
+std::string Collector::waiting_for() const {
+  std::string missing;
+  for (const auto& s : options_.sources) {
+    if (!finals_.count(s)) missing += (missing.empty() ? "the final metrics of " : ", ") + s;
+  }
+  return missing;
+}
+
+void Collector::write_summary(const std::optional<Percentiles>& override_slot_latency,
+                              bool keep_slot_latency) {
+  RunSummary summary;
+  summary.mode = options_.mode;
+  summary.clock = config_.clock.mode == ClockMode::kLockstep ? "lockstep" : "realtime";
+  summary.uavs = config_.scenario.uavs.count;
+  summary.episodes = static_cast<int>(episodes_.size());
+  summary.seed = config_.scenario.seed;
+  summary.wall_s = wall_s_;
+  summary.slots = slots_;
+  summary.slot_latency_us = override_slot_latency ? override_slot_latency
+                            : keep_slot_latency   ? percentiles(samples_["slot_latency_us"])
+                                                  : std::nullopt;
+  summary.report_age_ms = percentiles(samples_["report_age_ms"]);
+  summary.report_age_slots = percentiles(samples_["report_age_slots"]);
+  constexpr std::string_view kRejected = "rejected.", kTopic = "topic.";
+  for (const auto& [source, counters] : counters_) {
+    for (const auto& [name, value] : counters) {
+      if (name.starts_with(kRejected)) summary.rejected[name.substr(kRejected.size())] += value;
+      if (name == "rss_kb") summary.rss_mb_max = std::max(summary.rss_mb_max, value / 1024.0);
+      if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
+      // topic.NAME.messages / topic.NAME.bytes, NAME itself containing a '/'.
+      if (name.starts_with(kTopic)) {
+        const std::size_t dot = name.rfind('.');
+        const std::string topic = name.substr(kTopic.size(), dot - kTopic.size());
+        auto& entry = summary.topics[topic];
+        (name.ends_with(".bytes") ? entry.second : entry.first) += value;
+      }
+    }
+  }
+  run_.write_file("summary.json", summary_json(summary, episodes_));
+}
+
+}  // namespace skyweave

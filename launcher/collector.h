@@ -1,0 +1,72 @@
+// The launcher's role (SPEC section 7): gathers the metrics topic into the run directory.
+// slots.csv and episodes.csv grow episode by episode (whole blocks, never a torn line), the
+// FINAL figures of every process go into summary.json when the last one is in. Run in-process by
+// `skyweave sim` and over DDS by `skyweave swarm`, so both write the very same bytes.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/io/config.h"
+#include "common/io/run_directory.h"
+#include "common/io/summary.h"
+#include "common/transport/port.h"
+#include "launcher/progress.h"
+
+namespace skyweave {
+
+struct CollectorOptions {
+  std::string mode;   // sim | swarm
+  int episodes = 1;
+  std::vector<std::string> sources;  // processes whose FINAL metrics complete the run
+  bool progress = true;
+};
+
+class Collector final : public Role {
+ public:
+  // Writes config.yaml and the CSV headers into `run` right away.
+  Collector(const Config& config, RunDirectory& run, CollectorOptions options);
+
+  std::string name() const override { return "launcher"; }
+  TopicSet subscriptions() const override { return topic_bit(Topic::kMetrics); }
+  void start(Port&) override {}
+  void on_message(const Message& m, Port& out) override;
+  bool finished() const override { return finished_; }
+  std::string waiting_for() const override;
+
+  // The counters of every FINAL sample, by source ("env" -> "rejected.stale_slot" -> 3).
+  const std::map<std::string, std::map<std::string, std::uint64_t>>& counters() const {
+    return counters_;
+  }
+  // Wall time of the run as the collector saw it, set by the caller for summary.json.
+  void set_wall_s(double s) { wall_s_ = s; }
+  // Called by the runner once every role finished: writes summary.json.
+  void write_summary(const std::optional<Percentiles>& override_slot_latency = std::nullopt,
+                     bool keep_slot_latency = true);
+
+ private:
+  void on_slot_rows(const msg::Metrics& m);
+  void on_episode(const msg::Metrics& m);
+  void on_final(const msg::Metrics& m);
+
+  const Config& config_;
+  RunDirectory& run_;
+  CollectorOptions options_;
+  RunDirectory::AppendFile episodes_csv_;
+  RunDirectory::AppendFile slots_csv_;
+  std::string rows_;  // this episode's slots.csv rows
+  std::vector<EpisodeStats> episodes_;
+  long long slots_ = 0;
+  std::optional<Progress> progress_;
+  std::set<std::string> finals_;
+  std::map<std::string, std::map<std::string, std::uint64_t>> counters_;
+  std::map<std::string, std::vector<double>> samples_;  // merged over sources
+  double wall_s_ = 0.0;
+  double rss_mb_max_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace skyweave
