@@ -35,10 +35,13 @@ endif()
 set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror)
 
 include_directories(${PROJECT_SOURCE_DIR})
+# Every program in one folder: the launcher finds skyweave-env/-uav/-bs next to itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(common/transport)
+add_subdirectory(common/app)
 add_subdirectory(environment)
 add_subdirectory(uav_agent)
 add_subdirectory(bs_agent)

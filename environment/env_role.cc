@@ -70,14 +70,16 @@ void EnvRole::on_message(const Message& m, Port& out) {
 void EnvRole::on_action(const msg::UavAction& a, Port& out) {
   const int n = config_.scenario.uavs.count;
   const SlotId id{a.episode(), a.slot()};
+  // What is wrong with the sample itself first, its timing last: a bad value is counted as such
+  // whenever it arrives.
   if (a.run_id() != run_id_) return rejects_.reject("wrong_run");
   if (a.uav() < 1 || a.uav() > n) return rejects_.reject("unknown_uav");
-  if (id < current()) return rejects_.reject("stale_slot");
-  if (id > current()) return rejects_.reject("future_slot");
   if (!all_finite(a.ax(), a.ay())) return rejects_.reject("non_finite");
   if (std::fabs(a.ax()) > 1.0 || std::fabs(a.ay()) > 1.0 || a.hop() < -1 || a.hop() > n) {
     return rejects_.reject("out_of_range");
   }
+  if (id < current()) return rejects_.reject("stale_slot");
+  if (id > current()) return rejects_.reject("future_slot");
   auto& slot = actions_[a.uav() - 1];
   if (slot) return rejects_.reject("duplicate");
   slot = a;

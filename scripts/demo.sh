@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
 scripts/build.sh release
 out=${SKYWEAVE_OUT:-runs/demo-$(date +%Y%m%d-%H%M%S)}
-build/release/launcher/skyweave sim --config configs/paper.yaml --policy random --episodes 10 \
+build/release/bin/skyweave sim --config configs/paper.yaml --policy random --episodes 10 \
   --out "$out" "$@"
 echo "run directory: $out"
 echo "summary:       $out/summary.json"

@@ -1,0 +1,35 @@
+// The command line and main loop shared by the role executables (skyweave-env, skyweave-uav,
+// skyweave-bs): `--config FILE --run-id R [--set K=V]... [--dds-profile FILE]` plus the role's own
+// options, then the role over Fast DDS until the run ends. Exit codes: 0 the run ended, 1 a runtime
+// failure (stall, discovery timeout, DDS error), 2 a bad command line or configuration.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/io/config.h"
+#include "common/transport/port.h"
+
+namespace skyweave {
+
+struct RoleProcessArgs {
+  std::string config_path;
+  std::string run_id;
+  std::vector<std::string> sets;
+  std::string dds_profile;
+  double discovery_timeout_s = 60.0;
+};
+
+// Adds the shared options to `app`.
+void add_role_process_options(CLI::App& app, RoleProcessArgs& args);
+
+// Parses argv, loads the configuration, builds the role with `make_role` and runs it over DDS.
+// `make_role` may throw std::invalid_argument for a bad role option (exit 2).
+int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& args,
+                     const std::function<std::unique_ptr<Role>(const Config&)>& make_role);
+
+}  // namespace skyweave

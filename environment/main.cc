@@ -1,0 +1,15 @@
+// skyweave-env: the environment role as a process of a swarm (SPEC section 6).
+#include "common/app/role_process.h"
+#include "environment/env_role.h"
+
+int main(int argc, char** argv) {
+  using namespace skyweave;
+  CLI::App app{"skyweave environment: steps the Fly-Sense-Offload slots of a swarm run", "skyweave-env"};
+  RoleProcessArgs args;
+  add_role_process_options(app, args);
+  int episodes = 1;
+  app.add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
+  return run_role_process(argc, argv, app, args, [&](const Config& c) {
+    return std::make_unique<EnvRole>(c, args.run_id, episodes);
+  });
+}

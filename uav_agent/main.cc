@@ -1,0 +1,18 @@
+// skyweave-uav: one UAV's role as a process of a swarm (SPEC section 6).
+#include "common/app/role_process.h"
+#include "uav_agent/uav_role.h"
+
+int main(int argc, char** argv) {
+  using namespace skyweave;
+  CLI::App app{"skyweave UAV: plans one UAV's trajectory and reports its status", "skyweave-uav"};
+  RoleProcessArgs args;
+  add_role_process_options(app, args);
+  int id = 0;
+  std::string policy = "hover";
+  app.add_option("--id", id, "UAV id, 1..N")->required();
+  app.add_option("--policy", policy, "scripted trajectory policy")
+      ->check(CLI::IsMember(scripted_policy_names()));
+  return run_role_process(argc, argv, app, args, [&](const Config& c) {
+    return std::make_unique<UavRole>(c, args.run_id, id, policy);
+  });
+}
