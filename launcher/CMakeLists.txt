@@ -1,6 +1,5 @@
 file(GLOB launcher_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER launcher_sources EXCLUDE REGEX "/main\\.cc$")
-list(FILTER launcher_sources EXCLUDE REGEX "/(supervisor|shm_cleanup)\\.cc$")  # TEMP while in progress
 add_library(skyweave_launcher STATIC ${launcher_sources})
 target_compile_options(skyweave_launcher PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave_launcher PUBLIC skyweave_env_role skyweave_uav_role skyweave_bs_role)
