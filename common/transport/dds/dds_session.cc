@@ -1,0 +1,211 @@
+#include "common/transport/dds/dds_session.h"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "common/transport/dds/qos.h"
+#include "common/transport/dds/type_table.h"
+
+namespace skyweave::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+class ReaderListener : public fdds::DataReaderListener {
+ public:
+  ReaderListener(TakeFn take, DdsSession::SampleHandler handler)
+      : take_(take), handler_(std::move(handler)) {}
+  void on_data_available(fdds::DataReader* reader) override { take_(reader, handler_); }
+
+ private:
+  TakeFn take_;
+  DdsSession::SampleHandler handler_;
+};
+
+struct Writer {
+  fdds::DataWriter* writer;
+  Topic kind;
+  std::string topic;
+};
+
+struct Reader {
+  fdds::DataReader* reader;
+  std::unique_ptr<ReaderListener> listener;
+};
+
+}  // namespace
+
+struct DdsSession::Impl {
+  DdsConfig dds;
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  std::array<fdds::TypeSupport, kTopicCount> types;
+  std::array<bool, kTopicCount> registered{};
+  std::map<std::string, fdds::Topic*> topics;
+  std::vector<Writer> writers;
+  std::vector<Reader> readers;
+
+  fdds::Topic* topic(Topic kind, const std::string& name) {
+    const int k = static_cast<int>(kind);
+    if (!registered[k]) {
+      if (types[k].register_type(participant) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("dds: cannot register type " + types[k].get_type_name());
+      }
+      registered[k] = true;
+    }
+    auto [it, fresh] = topics.try_emplace(name, nullptr);
+    if (fresh) {
+      it->second =
+          participant->create_topic(name, types[k].get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      if (it->second == nullptr) {
+        topics.erase(it);
+        throw std::runtime_error("dds: cannot create topic " + name);
+      }
+    }
+    return it->second;
+  }
+
+  // Readers lose their listeners first so no callback runs into a half-deleted session.
+  void destroy() {
+    if (participant == nullptr) return;
+    for (auto& r : readers) r.reader->set_listener(nullptr);
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    participant = nullptr;
+  }
+};
+
+DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
+                       const std::string& name, const std::string& user_data)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->dds = dds;
+  for (int k = 0; k < kTopicCount; ++k) impl_->types[k].reset(make_type(static_cast<Topic>(k)));
+
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!profile_file.empty() &&
+      factory->load_XML_profiles_file(profile_file) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("dds: cannot load the XML profiles file " + profile_file);
+  }
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  apply_participant_qos(qos, dds, name, user_data);
+  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(dds.domain), qos);
+  if (impl_->participant == nullptr) {
+    throw std::runtime_error("dds: cannot create a participant on domain " +
+                             std::to_string(dds.domain) + " with transport " + dds.transport +
+                             " (domain must be in [0, 232])");
+  }
+  // From here on the destructor does not run if we throw: clean up by hand.
+  try {
+    impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
+      throw std::runtime_error("dds: cannot create publisher/subscriber");
+    }
+  } catch (...) {
+    impl_->destroy();
+    throw;
+  }
+}
+
+DdsSession::~DdsSession() { impl_->destroy(); }
+
+DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& topic) {
+  fdds::DataWriterQos qos = impl_->publisher->get_default_datawriter_qos();
+  apply_writer_qos(qos, kind, impl_->dds);
+  fdds::DataWriter* writer = impl_->publisher->create_datawriter(impl_->topic(kind, topic), qos);
+  if (writer == nullptr) throw std::runtime_error("dds: cannot create a writer on " + topic);
+  impl_->writers.push_back({writer, kind, topic});
+  return static_cast<EndpointId>(impl_->writers.size() - 1);
+}
+
+DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& topic,
+                                              SampleHandler on_sample) {
+  fdds::DataReaderQos qos = impl_->subscriber->get_default_datareader_qos();
+  apply_reader_qos(qos, kind, impl_->dds);
+  auto listener = std::make_unique<ReaderListener>(take_function(kind), std::move(on_sample));
+  // Listening to data_available only; every other status goes to the (absent) parent listeners.
+  fdds::DataReader* reader = impl_->subscriber->create_datareader(
+      impl_->topic(kind, topic), qos, listener.get(), fdds::StatusMask::data_available());
+  if (reader == nullptr) throw std::runtime_error("dds: cannot create a reader on " + topic);
+  impl_->readers.push_back({reader, std::move(listener)});
+  return static_cast<EndpointId>(impl_->readers.size() - 1);
+}
+
+std::uint32_t DdsSession::serialized_size(const Message& m) const {
+  auto& type = impl_->types[m.index()];
+  return std::visit(
+      [&](const auto& sample) {
+        return type->getSerializedSizeProvider(
+            const_cast<void*>(static_cast<const void*>(&sample)))();
+      },
+      m);
+}
+
+void DdsSession::write(EndpointId writer, const Message& m) {
+  const Writer& w = impl_->writers.at(writer);
+  if (skyweave::topic_of(m) != w.kind) {
+    throw std::logic_error("dds: a " + std::string(topic_name(skyweave::topic_of(m))) +
+                           " sample written on " + w.topic);
+  }
+  const ReturnCode_t code = std::visit(
+      [&](const auto& sample) {
+        // Fast DDS's write takes void*; it only reads the sample.
+        return w.writer->write(const_cast<void*>(static_cast<const void*>(&sample)),
+                               fdds::HANDLE_NIL);
+      },
+      m);
+  if (code != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("dds: write on " + w.topic + " failed (return code " +
+                             std::to_string(code()) + ")");
+  }
+}
+
+int DdsSession::matched_readers(EndpointId writer) const {
+  fdds::PublicationMatchedStatus status;
+  impl_->writers.at(writer).writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+int DdsSession::matched_writers(EndpointId reader) const {
+  fdds::SubscriptionMatchedStatus status;
+  impl_->readers.at(reader).reader->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+const std::string& DdsSession::topic_of(EndpointId writer) const {
+  return impl_->writers.at(writer).topic;
+}
+
+bool DdsSession::wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  bool all = true;
+  for (auto& w : impl_->writers) {
+    const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        until - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    const eprosima::fastrtps::Duration_t wait(
+        static_cast<std::int32_t>(left.count() / 1'000'000'000),
+        static_cast<std::uint32_t>(left.count() % 1'000'000'000));
+    if (w.writer->wait_for_acknowledgments(wait) != ReturnCode_t::RETCODE_OK) all = false;
+  }
+  return all;
+}
+
+}  // namespace skyweave::dds

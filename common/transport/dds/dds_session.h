@@ -1,0 +1,53 @@
+// One Fast DDS DomainParticipant with its publisher, subscriber, topics, writers and readers,
+// speaking skyweave::Message. Owns every entity and deletes them all, participant last, in its
+// destructor (so no /dev/shm/fastrtps_* segment outlives the process, exceptions included).
+// Used by run_role_over_dds and by the ping-pong bench. No Fast DDS types in this header.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "common/io/config.h"
+#include "common/transport/message.h"
+
+namespace skyweave::dds {
+
+class DdsSession {
+ public:
+  // Called on a Fast DDS listener thread for every valid sample taken.
+  using SampleHandler = std::function<void(Message&&)>;
+  using EndpointId = int;
+
+  // Loads `profile_file` (if not empty) before creating the participant so that its default
+  // profiles apply; then applies `dds` (qos.h). Throws std::runtime_error naming what failed.
+  DdsSession(const DdsConfig& dds, const std::string& profile_file, const std::string& name,
+             const std::string& user_data);
+  ~DdsSession();
+  DdsSession(const DdsSession&) = delete;
+  DdsSession& operator=(const DdsSession&) = delete;
+
+  // `kind` gives the sample type and the QoS; `topic` the DDS topic name.
+  EndpointId add_writer(Topic kind, const std::string& topic);
+  EndpointId add_reader(Topic kind, const std::string& topic, SampleHandler on_sample);
+
+  // The CDR size `m` takes on the wire (what TransportStats counts).
+  std::uint32_t serialized_size(const Message& m) const;
+  // Thread-safe. Throws std::runtime_error if Fast DDS refuses the sample.
+  void write(EndpointId writer, const Message& m);
+
+  int matched_readers(EndpointId writer) const;
+  int matched_writers(EndpointId reader) const;
+  const std::string& topic_of(EndpointId writer) const;
+
+  // Waits, at most `timeout` in total, until every matched reader acknowledged every sample.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skyweave::dds

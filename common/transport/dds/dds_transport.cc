@@ -1,0 +1,275 @@
+#include "common/transport/dds/dds_transport.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <deque>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "common/transport/dds/dds_session.h"
+#include "common/transport/dds/delayed_writer.h"
+#include "common/transport/dds/inbox.h"
+
+namespace skyweave {
+
+namespace {
+
+using dds::DdsSession;
+constexpr auto kFlushTimeout = std::chrono::seconds(5);
+constexpr auto kMatchPoll = std::chrono::milliseconds(10);
+constexpr auto kWatchdogPeriod = std::chrono::milliseconds(100);
+
+std::string seconds_text(double s) {
+  std::ostringstream out;
+  out << s;
+  return out.str();
+}
+
+// CLOCK_REALTIME: comparable between processes (port.h); waits use the steady clock.
+TimeNs realtime_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::chrono::nanoseconds to_duration(double seconds) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(seconds));
+}
+
+// The ready protocol needs skyweave/ready both ways for everyone, whatever the topology says.
+std::vector<Participant> with_ready(std::vector<Participant> all) {
+  for (auto& p : all) {
+    p.publishes |= topic_bit(Topic::kReady);
+    p.subscribes |= topic_bit(Topic::kReady);
+  }
+  return all;
+}
+
+void validate(const DdsOptions& o) {
+  // The IDL bounds (Ready: string<64> run_id, string<32> source): longer ones would not serialize.
+  if (o.run_id.empty() || o.run_id.size() > 64) {
+    throw std::invalid_argument("dds: run_id '" + o.run_id + "' must have 1 to 64 characters");
+  }
+  if (o.self.empty() || o.self.size() > 32) {
+    throw std::invalid_argument("dds: participant name '" + o.self +
+                                "' must have 1 to 32 characters");
+  }
+  if (std::none_of(o.topology.begin(), o.topology.end(),
+                   [&](const Participant& p) { return p.name == o.self; })) {
+    throw std::invalid_argument("dds: '" + o.self + "' is not a participant of the topology");
+  }
+  if (!(o.stall_s > 0) || !(o.discovery_timeout_s > 0)) {
+    throw std::invalid_argument("dds: stall_s and discovery_timeout_s must be > 0");
+  }
+}
+
+class DdsPort : public Port {
+ public:
+  DdsPort(DdsSession& session, const std::array<int, kTopicCount>& writers, DelayedWriter& delayed,
+          TransportStats& stats, const std::string& self)
+      : session_(session), writers_(writers), delayed_(delayed), stats_(stats), self_(self) {}
+
+  void publish(const Message& m, const PublishOptions& options) override {
+    const Topic t = topic_of(m);
+    if (writers_[static_cast<int>(t)] < 0) {
+      throw std::logic_error("dds: " + self_ + " publishes " + topic_name(t) +
+                             ", which the topology does not give it");
+    }
+    // Counted when handed over: delayed samples are written later, never dropped on success.
+    stats_[t].messages_written += 1;
+    stats_[t].bytes_written += session_.serialized_size(m);
+    if (options.delay_ms > 0) {
+      delayed_.schedule(SteadyClock::now() + to_duration(options.delay_ms / 1000.0), m);
+    } else {
+      session_.write(writers_[static_cast<int>(t)], m);
+    }
+  }
+  TimeNs now() const override { return realtime_ns(); }
+
+ private:
+  DdsSession& session_;
+  const std::array<int, kTopicCount>& writers_;
+  DelayedWriter& delayed_;
+  TransportStats& stats_;
+  const std::string& self_;
+};
+
+// One process's run: endpoints, ready protocol, the role's loop, flush.
+class Runner {
+ public:
+  Runner(Role& role, const DdsOptions& options, TransportStats& stats)
+      : role_(role),
+        options_(options),
+        stats_(stats),
+        topology_(with_ready(options.topology)),
+        session_(options.dds, options.profile_file,
+                 "skyweave " + options.run_id + " " + options.self,
+                 "run_id=" + options.run_id + ";self=" + options.self),
+        delayed_([this](const Message& m) {
+          session_.write(writers_[static_cast<int>(topic_of(m))], m);
+        }),
+        port_(session_, writers_, delayed_, stats_, options_.self) {
+    writers_.fill(-1);
+    readers_.fill(-1);
+    const Participant& me =
+        *std::find_if(topology_.begin(), topology_.end(),
+                      [&](const Participant& p) { return p.name == options.self; });
+    for (int k = 0; k < kTopicCount; ++k) {
+      const auto t = static_cast<Topic>(k);
+      if (me.publishes & topic_bit(t)) writers_[k] = session_.add_writer(t, topic_name(t));
+      if (me.subscribes & topic_bit(t)) {
+        readers_[k] = session_.add_reader(t, topic_name(t),
+                                          [this](Message&& m) { inbox_.push(std::move(m)); });
+      }
+    }
+  }
+
+  void run() {
+    wait_until_everyone_ready();
+    role_.start(port_);
+    auto last_message = SteadyClock::now();
+    for (auto& m : backlog_) {
+      if (role_.finished()) break;
+      role_.on_message(m, port_);
+    }
+    backlog_.clear();
+    const auto stall = to_duration(options_.stall_s);
+    while (!role_.finished()) {
+      delayed_.rethrow_error();
+      const std::optional<TimeNs> deadline = role_.next_deadline();
+      const TimeNs now_ns = realtime_ns();
+      if (deadline && now_ns >= *deadline) {
+        role_.on_deadline(now_ns, port_);
+        last_message = SteadyClock::now();
+        continue;
+      }
+      const auto wake = deadline ? SteadyClock::now() + std::chrono::nanoseconds(*deadline - now_ns)
+                                 : last_message + stall;
+      check_watchdog();
+      auto m = inbox_.pop_until(
+          options_.watchdog ? std::min(wake, SteadyClock::now() + kWatchdogPeriod) : wake);
+      if (m) {
+        stats_[topic_of(*m)].samples_taken += 1;
+        if (topic_of(*m) == Topic::kReady) continue;  // late or repeated; start-up is over
+        last_message = SteadyClock::now();
+        role_.on_message(*m, port_);
+      } else if (!deadline && SteadyClock::now() >= last_message + stall) {
+        throw std::runtime_error("stall: no message for " + seconds_text(options_.stall_s) +
+                                 " s; " + options_.self + " is waiting for " + role_.waiting_for());
+      }
+    }
+    delayed_.drain();
+    delayed_.rethrow_error();
+    // The last slot/metrics samples must reach their readers before the participant goes away.
+    session_.wait_for_acknowledgments(kFlushTimeout);
+  }
+
+ private:
+  void check_watchdog() const {
+    if (!options_.watchdog) return;
+    if (auto failure = options_.watchdog()) throw std::runtime_error(*failure);
+  }
+
+  bool endpoints_matched(std::string* missing) const {
+    bool all = true;
+    for (int k = 0; k < kTopicCount; ++k) {
+      const auto t = static_cast<Topic>(k);
+      auto check = [&](int have, int want, const char* what) {
+        if (have >= want) return;
+        all = false;
+        if (missing) {
+          *missing += std::string(missing->empty() ? "" : ", ") + topic_name(t) + " has " +
+                      std::to_string(have) + " of " + std::to_string(want) + " " + what;
+        }
+      };
+      // A participant's own writer and reader of one topic match each other (ready, proposal):
+      // the matched counts include that one, the topology's expectations do not.
+      const int own = writers_[k] >= 0 && readers_[k] >= 0 ? 1 : 0;
+      if (writers_[k] >= 0) {
+        check(session_.matched_readers(writers_[k]) - own,
+              expected_readers(topology_, options_.self, t), "readers");
+      }
+      if (readers_[k] >= 0) {
+        check(session_.matched_writers(readers_[k]) - own,
+              expected_writers(topology_, options_.self, t), "writers");
+      }
+    }
+    return all;
+  }
+
+  void wait_until_everyone_ready() {
+    std::set<std::string> waiting;
+    for (const auto& p : topology_) {
+      if (p.name != options_.self) waiting.insert(p.name);
+    }
+    bool self_ready = false;
+    const auto give_up = SteadyClock::now() + to_duration(options_.discovery_timeout_s);
+    while (!self_ready || !waiting.empty()) {
+      if (!self_ready && endpoints_matched(nullptr)) {
+        msg::Ready ready;
+        ready.run_id(options_.run_id);
+        ready.source(options_.self);
+        port_.publish(Message(std::in_place_type<msg::Ready>, std::move(ready)), {});
+        self_ready = true;
+      }
+      check_watchdog();
+      if (auto m = inbox_.pop_until(SteadyClock::now() + kMatchPoll)) {
+        stats_[topic_of(*m)].samples_taken += 1;
+        if (const auto* ready = std::get_if<msg::Ready>(&*m)) {
+          // Another run's Ready (same domain by mistake) must not start this one.
+          if (ready->run_id().to_string() == options_.run_id) {
+            waiting.erase(ready->source().to_string());
+          }
+        } else {
+          backlog_.push_back(std::move(*m));
+        }
+      }
+      if (SteadyClock::now() >= give_up && (!self_ready || !waiting.empty())) {
+        throw std::runtime_error(discovery_error(waiting));
+      }
+    }
+  }
+
+  std::string discovery_error(const std::set<std::string>& waiting) const {
+    std::string names;
+    for (const auto& p : topology_) {  // topology order, not alphabetical: "uav 2" before "uav 10"
+      if (waiting.count(p.name)) names += (names.empty() ? "" : ", ") + p.name;
+    }
+    std::string unmatched;
+    endpoints_matched(&unmatched);
+    std::string text = "discovery: after " + seconds_text(options_.discovery_timeout_s) +
+                       " s still waiting for " + (names.empty() ? "no Ready" : names);
+    if (!unmatched.empty()) text += "; " + options_.self + " unmatched: " + unmatched;
+    return text;
+  }
+
+  Role& role_;
+  const DdsOptions& options_;
+  TransportStats& stats_;
+  std::vector<Participant> topology_;
+  // Declaration order is destruction order reversed: the timer thread stops before the session
+  // is deleted, and the session (whose listeners push into the inbox) before the inbox.
+  Inbox inbox_;
+  std::array<int, kTopicCount> writers_{};
+  std::array<int, kTopicCount> readers_{};
+  DdsSession session_;
+  DelayedWriter delayed_;
+  DdsPort port_;
+  std::deque<Message> backlog_;
+};
+
+}  // namespace
+
+void run_role_over_dds(Role& role, const DdsOptions& options, TransportStats* stats) {
+  validate(options);
+  TransportStats local;
+  Runner runner(role, options, stats ? *stats : local);
+  runner.run();
+}
+
+}  // namespace skyweave

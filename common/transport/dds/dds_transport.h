@@ -1,0 +1,61 @@
+// Runs one role (port.h) as one process of a swarm over Fast DDS (SPEC sections 1, 6). The
+// process gets one DomainParticipant on `dds.domain`, one writer per topic the topology says it
+// publishes and one reader per topic it subscribes, with the QoS of qos.h.
+//
+// Start-up ("ready protocol"): when every writer matched as many readers as the topology expects
+// (expected_readers) and every reader as many writers (expected_writers), the process publishes
+// msg::Ready{run_id, self} on skyweave/ready (transient local). Role::start is called once a Ready
+// of this run_id has arrived from every other participant of the topology. Ready samples are
+// consumed here; the role never sees them. Samples taken before start are kept and delivered
+// right after it.
+//
+// Isolation of concurrent runs: the launcher gives each run its own domain; the run id is also in
+// the participant's name ("skyweave RUN SELF") and user data ("run_id=RUN;self=SELF"). Samples of
+// another run_id are still delivered to the role, which counts them as rejected (wrong_run).
+//
+// Threads: Fast DDS listener threads only queue samples; the calling thread runs the role (the
+// only thread that ever calls it), and a timer thread writes samples held back by
+// PublishOptions::delay_ms, in (due time, publish order).
+//
+// Discovery Server: a non-empty `dds.discovery_server` (HOST:PORT) makes the participant a CLIENT
+// of a server started as `fast-discovery-server -i 0 -l IP -p PORT` (GUID prefix
+// 44.53.00.5f.45.50.52.4f.53.49.4d.41).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/io/config.h"
+#include "common/transport/dds/transport_stats.h"
+#include "common/transport/port.h"
+#include "common/transport/topology.h"
+
+namespace skyweave {
+
+struct DdsOptions {
+  std::string run_id;                 // every sample's run_id; also in the participant identity
+  std::string self;                   // this participant's name in the topology ("uav 2")
+  std::vector<Participant> topology;  // swarm_topology(N) or a test's own
+  DdsConfig dds;                      // domain, transport, discovery server
+  std::string profile_file;           // Fast DDS XML profiles (--dds-profile); empty = none
+  double stall_s = 30;                // lockstep watchdog
+  double discovery_timeout_s = 60;    // until every participant is ready
+  // For latency jitter: roles draw PublishOptions::delay_ms from it; the adapter only holds back.
+  std::uint64_t jitter_seed = 0;
+  // Called on the role's thread between messages and at least every 100 ms while waiting (also
+  // during discovery); a returned text ends the run with std::runtime_error(text). The launcher
+  // uses it to stop at once when a child dies or on Ctrl-C instead of after stall_s.
+  std::function<std::optional<std::string>()> watchdog;
+};
+
+// Runs `role` over Fast DDS until role.finished(), then waits (at most 5 s) until readers have
+// acknowledged what it wrote, and deletes every DDS entity (also when throwing). Counts traffic
+// into `stats` if given. Throws std::runtime_error on failure:
+//   "discovery: after 60 s still waiting for bs, uav 3"
+//   "stall: no message for 30 s; env is waiting for the action of uav 2"
+void run_role_over_dds(Role& role, const DdsOptions& options, TransportStats* stats = nullptr);
+
+}  // namespace skyweave

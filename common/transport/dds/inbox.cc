@@ -1,0 +1,25 @@
+#include "common/transport/dds/inbox.h"
+
+#include <utility>
+
+namespace skyweave {
+
+void Inbox::push(Message m) {
+  {
+    std::lock_guard lock(mutex_);
+    messages_.push_back(std::move(m));
+  }
+  arrived_.notify_one();
+}
+
+std::optional<Message> Inbox::pop_until(SteadyClock::time_point until) {
+  std::unique_lock lock(mutex_);
+  if (!arrived_.wait_until(lock, until, [this] { return !messages_.empty(); })) {
+    return std::nullopt;
+  }
+  Message m = std::move(messages_.front());
+  messages_.pop_front();
+  return m;
+}
+
+}  // namespace skyweave

@@ -1,0 +1,183 @@
+#include "common/transport/dds/qos.h"
+
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace skyweave::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+struct TopicQos {
+  bool keep_all = false;
+  int depth = 1;  // KEEP_LAST depth (per instance for keyed topics)
+  bool transient_local = false;
+};
+
+TopicQos topic_qos(Topic kind) {
+  switch (kind) {
+    case Topic::kSlot:
+      return {false, 16, false};
+    case Topic::kObservation:
+    case Topic::kProposal:
+    case Topic::kAction:
+    case Topic::kStatus:
+      return {false, 64, false};
+    case Topic::kExperience:
+      return {true, 0, false};
+    case Topic::kFormation:
+      return {false, 64, true};
+    case Topic::kPolicy:
+      return {false, 8, true};
+    case Topic::kMetrics:
+      return {true, 0, false};
+    case Topic::kReady:
+      return {false, 1, true};
+  }
+  throw std::logic_error("qos: unknown topic");
+}
+
+// Fast DDS sizes a KEEP_LAST history as depth x max_instances, so instances need a finite bound:
+// 4096 covers every UAV the IDL allows (1024) plus env, bs, launcher. KEEP_ALL is bounded only by
+// the run's length: readers take every sample at once, so histories empty on acknowledgement.
+constexpr int kMaxInstances = 4096;
+
+void apply_limits(fdds::ResourceLimitsQosPolicy& limits, const TopicQos& q) {
+  limits.max_instances = kMaxInstances;
+  if (q.keep_all) {
+    limits.max_samples = fdds::LENGTH_UNLIMITED;
+    limits.max_samples_per_instance = fdds::LENGTH_UNLIMITED;
+  } else {
+    limits.max_samples = q.depth * kMaxInstances;
+    limits.max_samples_per_instance = q.depth;
+  }
+  limits.allocated_samples = 4;
+}
+
+void apply_history(fdds::HistoryQosPolicy& history, const TopicQos& q) {
+  history.kind = q.keep_all ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
+  history.depth = q.keep_all ? 1 : q.depth;
+}
+
+rtps::Locator_t server_locator(const std::string& host_port) {
+  const auto colon = host_port.rfind(':');
+  const std::string allowed = "HOST:PORT, e.g. 127.0.0.1:11811";
+  if (colon == std::string::npos || colon == 0 || colon + 1 == host_port.size()) {
+    throw std::runtime_error("dds.discovery_server: '" + host_port + "' is not " + allowed);
+  }
+  std::string host = host_port.substr(0, colon);
+  int port = 0;
+  try {
+    std::size_t used = 0;
+    port = std::stoi(host_port.substr(colon + 1), &used);
+    if (used != host_port.size() - colon - 1) port = 0;
+  } catch (const std::exception&) {
+    port = 0;
+  }
+  if (port < 1 || port > 65535) {
+    throw std::runtime_error("dds.discovery_server: port of '" + host_port +
+                             "' must be in [1, 65535]");
+  }
+  if (!rtps::IPLocator::isIPv4(host)) {
+    // docker-compose names the server by service name.
+    const auto resolved = rtps::IPLocator::resolveNameDNS(host).first;
+    if (resolved.empty()) {
+      throw std::runtime_error("dds.discovery_server: cannot resolve host '" + host + "'");
+    }
+    host = *resolved.begin();
+  }
+  rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(locator, host);
+  locator.port = static_cast<std::uint32_t>(port);
+  return locator;
+}
+
+void apply_reliability_timing(fdds::DataWriterQos& qos) {
+  auto& times = qos.reliable_writer_qos().times;
+  times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+}
+
+bool data_sharing_allowed(const DdsConfig& dds) {
+  // Data sharing is Fast DDS's own same-host path; with an explicit transport it would bypass
+  // the transport that was asked for (and measured).
+  return dds.transport == "default";
+}
+
+}  // namespace
+
+void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
+                           const std::string& name, const std::string& user_data) {
+  qos.name(name);
+  qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
+
+  auto& transport = qos.transport();
+  if (dds.transport == "shm") {
+    transport.use_builtin_transports = false;
+    transport.user_transports.clear();
+    transport.user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  } else if (dds.transport == "udp") {
+    transport.use_builtin_transports = false;
+    transport.user_transports.clear();
+    transport.user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  } else if (dds.transport != "default") {
+    throw std::runtime_error("dds.transport: '" + dds.transport +
+                             "' is not one of default, shm, udp");
+  }
+
+  if (!dds.discovery_server.empty()) {
+    if (dds.transport == "shm") {
+      throw std::runtime_error(
+          "dds.discovery_server needs UDP to reach the server: use dds.transport default or udp");
+    }
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    server.ReadguidPrefix(kDiscoveryServerPrefix);
+    server.metatrafficUnicastLocatorList.push_back(server_locator(dds.discovery_server));
+    discovery.m_DiscoveryServers.push_back(server);
+  }
+}
+
+void apply_writer_qos(fdds::DataWriterQos& qos, Topic kind, const DdsConfig& dds) {
+  const TopicQos q = topic_qos(kind);
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  // KEEP_ALL writers block when full; give a slow reader time instead of failing the write.
+  qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(5, 0);
+  qos.durability().kind =
+      q.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  apply_history(qos.history(), q);
+  apply_limits(qos.resource_limits(), q);
+  qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  apply_reliability_timing(qos);
+  if (!data_sharing_allowed(dds)) qos.data_sharing().off();
+}
+
+void apply_reader_qos(fdds::DataReaderQos& qos, Topic kind, const DdsConfig& dds) {
+  const TopicQos q = topic_qos(kind);
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind =
+      q.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  apply_history(qos.history(), q);
+  apply_limits(qos.resource_limits(), q);
+  qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // Answer a heartbeat at once: lockstep waits on every recovered packet.
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+  if (!data_sharing_allowed(dds)) qos.data_sharing().off();
+}
+
+}  // namespace skyweave::dds

@@ -1,0 +1,48 @@
+// The QoS of every skyweave topic (SPEC section 6) and of the participant. Internal to the DDS
+// adapter; declared with forward declarations so that this header stays free of Fast DDS.
+//
+// Per topic (all RELIABLE; heartbeat 100 ms and no nack response delay, because Fast DDS's 3 s
+// default heartbeat would stall a lockstep slot for 3 s after one lost packet):
+//   slot                          VOLATILE        KEEP_LAST 16
+//   observation/proposal/action/  VOLATILE        KEEP_LAST 64 per instance (keyed by uav)
+//   status
+//   experience                    VOLATILE        KEEP_ALL (keyed; the BS must get every slot)
+//   formation                     TRANSIENT_LOCAL KEEP_LAST 64 (a late subscriber sees Phi(t))
+//   policy                        TRANSIENT_LOCAL KEEP_LAST 8 per instance (weights are large;
+//                                                 8 versions in flight is far beyond lockstep's 1)
+//   metrics                       VOLATILE        KEEP_ALL (SPEC says best effort; a lost sample
+//                                                 would lose CSV rows, so we deliberately deviate)
+//   ready                         TRANSIENT_LOCAL KEEP_LAST 1 per instance (keyed by source)
+// Up to 4096 instances (Fast DDS's default of 10 would cap the swarm at 10 UAVs); writers keep
+// PREALLOCATED_WITH_REALLOC with few preallocated samples so that large bounded types (Experience:
+// 2 x 8192 floats) do not cost 100 x their maximum size up front.
+#pragma once
+
+#include <string>
+
+#include "common/io/config.h"
+#include "common/transport/message.h"
+
+namespace eprosima::fastdds::dds {
+class DomainParticipantQos;
+class DataWriterQos;
+class DataReaderQos;
+}  // namespace eprosima::fastdds::dds
+
+namespace skyweave::dds {
+
+// The GUID prefix of `fast-discovery-server -i 0`, which a `dds.discovery_server` must run as.
+inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
+
+// Transport (`dds.transport`) and discovery (`dds.discovery_server`), on top of whatever the
+// loaded XML profile made the default. `name` and `user_data` identify the run and the process
+// (SPEC section 8: identity for DDS Security; also shows up in Fast DDS monitor tools). Throws
+// std::runtime_error on a bad transport or server address.
+void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
+                           const std::string& name, const std::string& user_data);
+
+// The topic kind decides the QoS, not the topic name (the ping-pong bench reuses slot's QoS).
+void apply_writer_qos(eprosima::fastdds::dds::DataWriterQos& qos, Topic kind, const DdsConfig& dds);
+void apply_reader_qos(eprosima::fastdds::dds::DataReaderQos& qos, Topic kind, const DdsConfig& dds);
+
+}  // namespace skyweave::dds

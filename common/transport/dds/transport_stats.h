@@ -1,0 +1,28 @@
+// What a process moved over its transport, per topic (SPEC section 6, "latency and overhead are
+// first-class outputs"). Transport-neutral on purpose: roles read it to fill the FINAL metrics
+// counters (topic.NAME.messages / .bytes) without seeing Fast DDS.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "common/transport/message.h"
+
+namespace skyweave {
+
+struct TopicTraffic {
+  std::uint64_t messages_written = 0;
+  std::uint64_t bytes_written = 0;  // serialized CDR size, encapsulation included
+  std::uint64_t samples_taken = 0;  // every valid sample read, wrong run_id and ready included
+};
+
+// Written only by the thread that runs the role (the one that calls Role::on_message), so a role
+// may read it from its callbacks without locking.
+struct TransportStats {
+  std::array<TopicTraffic, kTopicCount> topics{};
+
+  TopicTraffic& operator[](Topic t) { return topics[static_cast<int>(t)]; }
+  const TopicTraffic& operator[](Topic t) const { return topics[static_cast<int>(t)]; }
+};
+
+}  // namespace skyweave

@@ -1,0 +1,106 @@
+#include "common/transport/dds/type_table.h"
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <utility>
+
+#include "skyweave/msg/ActionPubSubTypes.h"
+#include "skyweave/msg/ExperiencePubSubTypes.h"
+#include "skyweave/msg/FormationPubSubTypes.h"
+#include "skyweave/msg/MetricsPubSubTypes.h"
+#include "skyweave/msg/ObservationPubSubTypes.h"
+#include "skyweave/msg/PolicyPubSubTypes.h"
+#include "skyweave/msg/ProposalPubSubTypes.h"
+#include "skyweave/msg/ReadyPubSubTypes.h"
+#include "skyweave/msg/SlotPubSubTypes.h"
+#include "skyweave/msg/StatusPubSubTypes.h"
+
+namespace skyweave::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+template <class T>
+struct PubSubOf;
+template <>
+struct PubSubOf<msg::SlotStart> {
+  using type = msg::SlotStartPubSubType;
+};
+template <>
+struct PubSubOf<msg::Observation> {
+  using type = msg::ObservationPubSubType;
+};
+template <>
+struct PubSubOf<msg::Proposal> {
+  using type = msg::ProposalPubSubType;
+};
+template <>
+struct PubSubOf<msg::UavAction> {
+  using type = msg::UavActionPubSubType;
+};
+template <>
+struct PubSubOf<msg::Status> {
+  using type = msg::StatusPubSubType;
+};
+template <>
+struct PubSubOf<msg::FormationUpdate> {
+  using type = msg::FormationUpdatePubSubType;
+};
+template <>
+struct PubSubOf<msg::Experience> {
+  using type = msg::ExperiencePubSubType;
+};
+template <>
+struct PubSubOf<msg::Policy> {
+  using type = msg::PolicyPubSubType;
+};
+template <>
+struct PubSubOf<msg::Metrics> {
+  using type = msg::MetricsPubSubType;
+};
+template <>
+struct PubSubOf<msg::Ready> {
+  using type = msg::ReadyPubSubType;
+};
+
+template <std::size_t I>
+using Alternative = std::variant_alternative_t<I, Message>;
+
+template <std::size_t I>
+fdds::TopicDataType* make() {
+  return new typename PubSubOf<Alternative<I>>::type();
+}
+
+template <std::size_t I>
+void take_all(fdds::DataReader* reader, const std::function<void(Message&&)>& handler) {
+  fdds::SampleInfo info;
+  for (;;) {
+    Alternative<I> sample;
+    if (reader->take_next_sample(&sample, &info) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      return;
+    }
+    if (info.valid_data) handler(Message(std::in_place_index<I>, std::move(sample)));
+  }
+}
+
+struct Entry {
+  fdds::TopicDataType* (*make)();
+  TakeFn take;
+};
+
+template <std::size_t... I>
+constexpr std::array<Entry, sizeof...(I)> table(std::index_sequence<I...>) {
+  return {Entry{&make<I>, &take_all<I>}...};
+}
+
+constexpr auto kTable = table(std::make_index_sequence<kTopicCount>());
+
+}  // namespace
+
+fdds::TopicDataType* make_type(Topic kind) { return kTable[static_cast<int>(kind)].make(); }
+TakeFn take_function(Topic kind) { return kTable[static_cast<int>(kind)].take; }
+
+}  // namespace skyweave::dds

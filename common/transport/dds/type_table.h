@@ -1,0 +1,23 @@
+// Topic kind -> the fastddsgen type support and a function that takes samples of that type.
+// Internal to the DDS adapter; forward declarations keep Fast DDS out of this header.
+#pragma once
+
+#include <functional>
+
+#include "common/transport/message.h"
+
+namespace eprosima::fastdds::dds {
+class TopicDataType;
+class DataReader;
+}  // namespace eprosima::fastdds::dds
+
+namespace skyweave::dds {
+
+// Takes every available sample of `reader` and hands each valid one over as a Message.
+using TakeFn = void (*)(eprosima::fastdds::dds::DataReader*, const std::function<void(Message&&)>&);
+
+// A new `XPubSubType` for the topic kind; the caller owns it (TypeSupport takes it over).
+eprosima::fastdds::dds::TopicDataType* make_type(Topic kind);
+TakeFn take_function(Topic kind);
+
+}  // namespace skyweave::dds

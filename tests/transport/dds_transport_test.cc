@@ -1,0 +1,317 @@
+// run_role_over_dds over real Fast DDS on loopback: two tiny roles, each in a thread with its own
+// participant, on a two-participant topology (env: slot -> uav 1: action).
+#include "common/transport/dds/dds_transport.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/transport/dds/dds_session.h"
+#include "common/transport/dds/delay_queue.h"
+#include "common/transport/dds/intraprocess.h"
+#include "common/transport/dds/pingpong.h"
+
+namespace skyweave {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<Participant> two_participants() {
+  const TopicSet ready = topic_bit(Topic::kReady);
+  return {{"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
+          {"uav 1", topic_bit(Topic::kAction) | ready, topic_bit(Topic::kSlot) | ready}};
+}
+
+// Parallel test processes (ctest -j) get different domains, and each test its own run id.
+DdsOptions options_for(const std::string& self, const std::string& transport, int test) {
+  DdsOptions o;
+  o.run_id = "test-" + std::to_string(getpid()) + "-" + std::to_string(test);
+  o.self = self;
+  o.topology = two_participants();
+  o.dds.domain = 100 + getpid() % 100;
+  o.dds.transport = transport;
+  o.stall_s = 10;
+  o.discovery_timeout_s = 20;
+  return o;
+}
+
+// Publishes SlotStart 0..slots-1, each after the UAV's action for the previous one.
+class EnvRole : public Role {
+ public:
+  EnvRole(std::string run_id, int slots, double delay_ms)
+      : run_id_(std::move(run_id)), slots_(slots), delay_ms_(delay_ms) {}
+  std::string name() const override { return "env"; }
+  TopicSet subscriptions() const override { return topic_bit(Topic::kAction); }
+  void start(Port& out) override { send(0, out); }
+  void on_message(const Message& m, Port& out) override {
+    const auto& action = std::get<msg::UavAction>(m);
+    if (action.run_id().to_string() != run_id_) return;
+    replies.push_back(static_cast<int>(action.slot()));
+    rtt_ms.push_back(static_cast<double>(out.now() - sent_ns_) / 1e6);
+    last_reply = Clock::now();
+    if (static_cast<int>(action.slot()) + 1 < slots_)
+      send(static_cast<int>(action.slot()) + 1, out);
+  }
+  bool finished() const override { return static_cast<int>(replies.size()) == slots_; }
+  std::string waiting_for() const override {
+    return "the action of uav 1 for slot " + std::to_string(replies.size());
+  }
+
+  std::vector<int> replies;
+  std::vector<double> rtt_ms;
+  Clock::time_point last_reply = Clock::now();
+
+ private:
+  void send(int slot, Port& out) {
+    msg::SlotStart s;
+    s.run_id(run_id_);
+    s.slot(static_cast<std::uint32_t>(slot));
+    sent_ns_ = out.now();
+    s.sent_ns(static_cast<std::uint64_t>(sent_ns_));
+    out.publish(Message(s), PublishOptions{delay_ms_});
+  }
+  std::string run_id_;
+  int slots_;
+  double delay_ms_;
+  TimeNs sent_ns_ = 0;
+};
+
+// Answers slots 0..answer-1; finishes after answering the last of `slots`, or silently on
+// receiving slot `answer` (the peer that "stops answering").
+class UavRole : public Role {
+ public:
+  UavRole(std::string run_id, int slots, int answer)
+      : run_id_(std::move(run_id)), slots_(slots), answer_(answer) {}
+  std::string name() const override { return "uav 1"; }
+  TopicSet subscriptions() const override { return topic_bit(Topic::kSlot); }
+  void start(Port&) override {}
+  void on_message(const Message& m, Port& out) override {
+    const auto& slot = std::get<msg::SlotStart>(m);
+    const int t = static_cast<int>(slot.slot());
+    if (t >= answer_) {
+      done_ = true;
+      return;
+    }
+    msg::UavAction a;
+    a.run_id(slot.run_id());
+    a.slot(slot.slot());
+    a.uav(1);
+    out.publish(Message(a));
+    done_ = t + 1 == slots_;
+  }
+  bool finished() const override { return done_; }
+
+ private:
+  std::string run_id_;
+  int slots_;
+  int answer_;
+  bool done_ = false;
+};
+
+// Runs a role in a thread; join() rethrows what it threw.
+class RoleThread {
+ public:
+  RoleThread(Role& role, DdsOptions options, TransportStats* stats)
+      : options_(std::move(options)), thread_([this, &role, stats] {
+          try {
+            run_role_over_dds(role, options_, stats);
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+        }) {}
+  ~RoleThread() {
+    if (thread_.joinable()) thread_.join();
+  }
+  void join() {
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  DdsOptions options_;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+void exchange(const std::string& transport, int test) {
+  const auto env_options = options_for("env", transport, test);
+  EnvRole env(env_options.run_id, 100, 0);
+  UavRole uav(env_options.run_id, 100, 100);
+  TransportStats env_stats, uav_stats;
+  RoleThread uav_thread(uav, options_for("uav 1", transport, test), &uav_stats);
+  RoleThread env_thread(env, env_options, &env_stats);
+  EXPECT_NO_THROW(env_thread.join());
+  ASSERT_NO_THROW(uav_thread.join());
+
+  std::vector<int> in_order(100);
+  for (int t = 0; t < 100; ++t) in_order[t] = t;
+  EXPECT_EQ(env.replies, in_order);
+  EXPECT_EQ(env_stats[Topic::kSlot].messages_written, 100u);
+  // Every SlotStart carries the same run_id, so all have one CDR size.
+  EXPECT_GT(env_stats[Topic::kSlot].bytes_written, 0u);
+  EXPECT_EQ(env_stats[Topic::kSlot].bytes_written % 100, 0u);
+  EXPECT_EQ(env_stats[Topic::kAction].samples_taken, 100u);
+  EXPECT_EQ(env_stats[Topic::kReady].messages_written, 1u);
+  EXPECT_EQ(uav_stats[Topic::kSlot].samples_taken, 100u);
+  EXPECT_EQ(uav_stats[Topic::kAction].messages_written, 100u);
+}
+
+TEST(DdsTransport, LockstepExchangeArrivesInOrderAndIsCounted) { exchange("default", 1); }
+
+// Without intraprocess delivery the two participants really talk through the transport asked for.
+TEST(DdsTransport, ExchangeOverSharedMemory) {
+  const dds::ScopedIntraprocessOff off;
+  exchange("shm", 2);
+}
+
+TEST(DdsTransport, ExchangeOverUdp) {
+  const dds::ScopedIntraprocessOff off;
+  exchange("udp", 3);
+}
+
+TEST(DdsTransport, DelayHoldsSampleBack) {
+  constexpr double kDelayMs = 50;
+  const auto env_options = options_for("env", "default", 4);
+  EnvRole env(env_options.run_id, 5, kDelayMs);
+  UavRole uav(env_options.run_id, 5, 5);
+  RoleThread uav_thread(uav, options_for("uav 1", "default", 4), nullptr);
+  RoleThread env_thread(env, env_options, nullptr);
+  env_thread.join();
+  uav_thread.join();
+  ASSERT_EQ(env.rtt_ms.size(), 5u);
+  // Only the slot is delayed, the action is not: the round trip is at least the delay.
+  for (double rtt : env.rtt_ms) EXPECT_GE(rtt, kDelayMs);
+}
+
+TEST(DdsTransport, StallNamesWhatTheRoleWaitsFor) {
+  auto env_options = options_for("env", "default", 5);
+  env_options.stall_s = 1;
+  EnvRole env(env_options.run_id, 100, 0);
+  UavRole uav(env_options.run_id, 100, 3);  // answers slots 0, 1, 2, then goes away
+  RoleThread uav_thread(uav, options_for("uav 1", "default", 5), nullptr);
+  RoleThread env_thread(env, env_options, nullptr);
+  uav_thread.join();
+  try {
+    env_thread.join();
+    FAIL() << "no stall";
+  } catch (const std::runtime_error& e) {
+    const double after_s = std::chrono::duration<double>(Clock::now() - env.last_reply).count();
+    EXPECT_EQ(std::string(e.what()),
+              "stall: no message for 1 s; env is waiting for the action of uav 1 for slot 3");
+    EXPECT_GE(after_s, 1.0);
+    EXPECT_LE(after_s, 2.0);  // stall_s + 1 s
+  }
+}
+
+TEST(DdsTransport, DiscoveryTimeoutNamesMissingParticipant) {
+  auto env_options = options_for("env", "default", 6);
+  env_options.discovery_timeout_s = 1;
+  EnvRole env(env_options.run_id, 1, 0);
+  try {
+    run_role_over_dds(env, env_options);
+    FAIL() << "no discovery timeout";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("discovery: after 1 s still waiting for uav 1", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(DdsTransport, WatchdogEndsTheRunWithItsText) {
+  auto env_options = options_for("env", "default", 8);
+  const auto since = Clock::now();
+  env_options.watchdog = [&]() -> std::optional<std::string> {
+    if (Clock::now() - since < std::chrono::milliseconds(200)) return std::nullopt;
+    return "uav 1 exited with status 3";
+  };
+  EnvRole env(env_options.run_id, 1, 0);
+  try {
+    run_role_over_dds(env, env_options);
+    FAIL() << "watchdog ignored";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "uav 1 exited with status 3");
+    EXPECT_LT(Clock::now() - since, std::chrono::seconds(2));
+  }
+}
+
+TEST(DdsTransport, RejectsParticipantOutsideTopology) {
+  auto options = options_for("uav 7", "default", 7);
+  EnvRole env(options.run_id, 1, 0);
+  EXPECT_THROW(run_role_over_dds(env, options), std::invalid_argument);
+}
+
+TEST(DelayQueue, EqualDueTimesKeepPublishOrder) {
+  DelayQueue q;
+  const auto t0 = SteadyClock::now();
+  auto slot = [](std::uint32_t t) {
+    msg::SlotStart s;
+    s.slot(t);
+    return Message(s);
+  };
+  q.push(t0 + std::chrono::milliseconds(5), slot(2));
+  q.push(t0 + std::chrono::milliseconds(1), slot(0));
+  q.push(t0 + std::chrono::milliseconds(5), slot(3));
+  q.push(t0 + std::chrono::milliseconds(1), slot(1));
+  EXPECT_TRUE(q.pop_due(t0).empty());
+  std::vector<std::uint32_t> order;
+  for (const auto& m : q.pop_due(t0 + std::chrono::milliseconds(5))) {
+    order.push_back(std::get<msg::SlotStart>(m).slot());
+  }
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+  EXPECT_TRUE(q.empty());
+}
+
+// Policy weights are the largest samples (FACTS: 400 KB); 1 MB must fragment and reassemble.
+TEST(DdsSession, LargePolicyArrivesOverUdp) {
+  const dds::ScopedIntraprocessOff off;
+  DdsConfig config;
+  config.domain = 100 + getpid() % 100;
+  config.transport = "udp";
+  std::mutex mutex;
+  std::condition_variable arrived;
+  std::optional<msg::Policy> got;
+  dds::DdsSession bs(config, "", "skyweave test bs", "");
+  dds::DdsSession uav(config, "", "skyweave test uav", "");
+  const int out = bs.add_writer(Topic::kPolicy, topic_name(Topic::kPolicy));
+  uav.add_reader(Topic::kPolicy, topic_name(Topic::kPolicy), [&](Message&& m) {
+    std::lock_guard lock(mutex);
+    got = std::get<msg::Policy>(std::move(m));
+    arrived.notify_one();
+  });
+  msg::Policy policy;
+  policy.run_id("large");
+  policy.uav(1);
+  policy.version(7);
+  policy.actor(std::vector<float>(256 * 1024, 0.5F));
+  // Transient local: written before the reader matched, it must still arrive.
+  bs.write(out, Message(policy));
+  std::unique_lock lock(mutex);
+  ASSERT_TRUE(arrived.wait_for(lock, std::chrono::seconds(10), [&] { return got.has_value(); }));
+  EXPECT_EQ(got->version(), 7u);
+  EXPECT_EQ(got->actor().size(), 256u * 1024);
+  EXPECT_EQ(got->actor().back(), 0.5F);
+  // CDR body: run_id 4 + 6 ("large" + NUL) = 10; uav 2 -> 12; version aligned to 16, + 8 -> 24;
+  // slot 4 -> 28; actor 4 + 4 * 262144 -> 1048608; critic length 4 -> 1048612; plus the 4-byte
+  // encapsulation header = 1048616.
+  EXPECT_EQ(bs.serialized_size(Message(policy)), 1048616u);
+}
+
+TEST(DdsPingPong, MeasuresRoundTrips) {
+  DdsConfig dds;
+  dds.domain = 100 + getpid() % 100;
+  const PingPongResult r = measure_pingpong(dds, 50);
+  EXPECT_EQ(r.samples, 50);
+  EXPECT_GT(r.rtt_us_p50, 0);
+  EXPECT_GE(r.rtt_us_p99, r.rtt_us_p50);
+}
+
+}  // namespace
+}  // namespace skyweave
