@@ -44,6 +44,12 @@ void BsRole::on_status(const msg::Status& s, Port& out) {
   const Scenario& sc = config_.scenario;
   if (s.run_id() != run_id_) return rejects_.reject("wrong_run");
   if (s.uav() < 1 || s.uav() > sc.uavs.count) return rejects_.reject("unknown_uav");
+  // The sample's values first, its timing last (as in every role).
+  if (!all_finite(s.x(), s.y(), s.energy_j())) return rejects_.reject("non_finite");
+  if (!sc.area.contains({s.x(), s.y()}) || s.buffer_bits() < 0 ||
+      s.buffer_bits() > sc.uavs.buffer_bits || s.covered_gu_bits() < 0 || s.energy_j() < 0) {
+    return rejects_.reject("out_of_range");
+  }
   const SlotId id{s.episode(), s.slot()};
   Report& r = view_[s.uav() - 1];
   // Lockstep takes exactly the slot to decide next (or the first slot of the next episode, when
@@ -55,11 +61,6 @@ void BsRole::on_status(const msg::Status& s, Port& out) {
   }
   if (id != next && !(decided_ ? is_successor(*decided_, id) : false) && !(realtime && id < next)) {
     return rejects_.reject("future_slot");
-  }
-  if (!all_finite(s.x(), s.y(), s.energy_j())) return rejects_.reject("non_finite");
-  if (!sc.area.contains({s.x(), s.y()}) || s.buffer_bits() < 0 ||
-      s.buffer_bits() > sc.uavs.buffer_bits || s.covered_gu_bits() < 0 || s.energy_j() < 0) {
-    return rejects_.reject("out_of_range");
   }
   if (!realtime && r.present && r.slot == id) return rejects_.reject("duplicate");
   r = Report{UavStatus{s.uav(), {s.x(), s.y()}, s.buffer_bits(), s.energy_j(),

@@ -2,8 +2,10 @@ file(GLOB launcher_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER launcher_sources EXCLUDE REGEX "/main\\.cc$")
 add_library(skyweave_launcher STATIC ${launcher_sources})
 target_compile_options(skyweave_launcher PRIVATE ${SKYWEAVE_WARNINGS})
-target_link_libraries(skyweave_launcher PUBLIC skyweave_env_role skyweave_uav_role skyweave_bs_role)
+target_link_libraries(skyweave_launcher PUBLIC skyweave_env_role skyweave_uav_role skyweave_bs_role
+                      skyweave_dds)
 
 add_executable(skyweave main.cc)
 target_compile_options(skyweave PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave PRIVATE skyweave_launcher CLI11::CLI11)
+add_dependencies(skyweave skyweave-env skyweave-uav skyweave-bs)

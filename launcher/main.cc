@@ -1,5 +1,5 @@
-// `skyweave`: the launcher. Subcommands: sim (one process, no DDS), config (keys, resolve);
-// swarm, bench, plot and the experiments arrive with their issues. Exit codes: 0 done,
+// `skyweave`: the launcher. Subcommands: sim (one process, no DDS), swarm (one process per role
+// over Fast DDS), config (keys, resolve); bench, plot and the experiments arrive with their issues. Exit codes: 0 done,
 // 1 runtime failure, 2 bad command line or configuration (nothing written).
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -14,6 +14,7 @@
 
 #include "common/io/config.h"
 #include "launcher/sim_run.h"
+#include "launcher/swarm_run.h"
 #include "uav_agent/scripted_policy.h"
 
 namespace {
@@ -67,6 +68,19 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--policy", sim.policy, "scripted trajectory policy")
       ->check(CLI::IsMember(scripted_policy_names()));
 
+  RunArgs swarm_args;
+  SwarmOptions swarm;
+  auto* swarm_cmd = app.add_subcommand(
+      "swarm", "run the env, N UAV and the BS roles as processes over Fast DDS on this machine");
+  add_run_options(*swarm_cmd, swarm_args);
+  swarm_cmd->add_option("--policy", swarm.policy, "scripted trajectory policy")
+      ->check(CLI::IsMember(scripted_policy_names()));
+  swarm_cmd->add_option("--dds-profile", swarm.dds_profile,
+                        "Fast DDS XML profiles file, passed to every process");
+  swarm_cmd->add_option("--run-id", swarm.run_id, "run id (default: swarm-PID-MILLISECONDS)");
+  swarm_cmd->add_option("--discovery-timeout", swarm.discovery_timeout_s,
+                        "seconds to wait for every process to be ready");
+
   auto* config_cmd = app.add_subcommand("config", "inspect configuration");
   config_cmd->require_subcommand(1);
   auto* keys_cmd = config_cmd->add_subcommand("keys", "list every config key (markdown table)");
@@ -94,6 +108,12 @@ int main(int argc, char** argv) {
       sim.out_dir = sim_args.out.empty() ? default_out("sim") : sim_args.out;
       run_sim(config, sim);
       std::cout << "run directory: " << sim.out_dir << "\n";
+    } else if (*swarm_cmd) {
+      const Config config = load(swarm_args);
+      swarm.episodes = swarm_args.episodes;
+      swarm.out_dir = swarm_args.out.empty() ? default_out("swarm") : swarm_args.out;
+      run_swarm(config, swarm);
+      std::cout << "run directory: " << swarm.out_dir << "\n";
     } else if (*keys_cmd) {
       std::cout << "| key | default | unit | meaning |\n|---|---|---|---|\n";
       for (const auto& k : config_key_docs()) {

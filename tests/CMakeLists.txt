@@ -1,5 +1,10 @@
 include(GoogleTest)
+# Sanitizer build: Fast DDS 2.9.1 trips new-delete-type-mismatch inside itself (FACTS.md).
+set(test_env "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1")
+
+# Unit and single-process tests: run in parallel.
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(FILTER test_sources EXCLUDE REGEX "/swarm/")
 add_executable(skyweave_tests ${test_sources})
 target_compile_options(skyweave_tests PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds GTest::gtest_main)
@@ -7,7 +12,22 @@ target_compile_definitions(skyweave_tests PRIVATE
   SKYWEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKYWEAVE_BINARY="$<TARGET_FILE:skyweave>")
 add_dependencies(skyweave_tests skyweave)
-# Sanitizer build: Fast DDS 2.9.1 trips new-delete-type-mismatch inside itself (FACTS.md).
-gtest_discover_tests(skyweave_tests
-  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1"
-  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(skyweave_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+
+# Whole swarms of real processes over real Fast DDS: one at a time (they count processes and
+# shared-memory segments of the machine, and two cores are all there is).
+add_executable(skyweave_rogue tools/rogue.cc)
+target_compile_options(skyweave_rogue PRIVATE ${SKYWEAVE_WARNINGS})
+target_link_libraries(skyweave_rogue PRIVATE skyweave_app)
+
+file(GLOB swarm_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarm/*_test.cc)
+add_executable(skyweave_swarm_tests ${swarm_test_sources})
+target_compile_options(skyweave_swarm_tests PRIVATE ${SKYWEAVE_WARNINGS})
+target_link_libraries(skyweave_swarm_tests PRIVATE skyweave_launcher GTest::gtest_main)
+target_compile_definitions(skyweave_swarm_tests PRIVATE
+  SKYWEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKYWEAVE_BINARY="$<TARGET_FILE:skyweave>"
+  SKYWEAVE_ROGUE="$<TARGET_FILE:skyweave_rogue>")
+add_dependencies(skyweave_swarm_tests skyweave skyweave_rogue)
+gtest_discover_tests(skyweave_swarm_tests
+  PROPERTIES ENVIRONMENT "${test_env}" RUN_SERIAL TRUE TIMEOUT 600 DISCOVERY_TIMEOUT 60)

@@ -75,6 +75,35 @@ class DdsPort : public Port {
       : session_(session), writers_(writers), delayed_(delayed), stats_(stats), self_(self) {}
 
   void publish(const Message& m, const PublishOptions& options) override {
+    // A role's FINAL metrics carry this process's traffic so far (summary.json "topics"): the
+    // role cannot see the wire, the adapter can.
+    if (const auto* metrics = std::get_if<msg::Metrics>(&m);
+        metrics && metrics->kind() == msg::MetricsKind::FINAL) {
+      msg::Metrics with_traffic = *metrics;
+      add_traffic(with_traffic);
+      return publish_now(Message(std::move(with_traffic)), options);
+    }
+    publish_now(m, options);
+  }
+  TimeNs now() const override { return realtime_ns(); }
+
+ private:
+  void add_traffic(msg::Metrics& m) const {
+    for (int k = 0; k < kTopicCount; ++k) {
+      const TopicTraffic& t = stats_[static_cast<Topic>(k)];
+      if (t.messages_written == 0) continue;
+      const std::string prefix = std::string("topic.") + topic_name(static_cast<Topic>(k));
+      for (const auto& [suffix, value] :
+           {std::pair{".messages", t.messages_written}, std::pair{".bytes", t.bytes_written}}) {
+        msg::Counter c;
+        c.name() = prefix + suffix;
+        c.value(value);
+        m.counters().push_back(c);
+      }
+    }
+  }
+
+  void publish_now(const Message& m, const PublishOptions& options) {
     const Topic t = topic_of(m);
     if (writers_[static_cast<int>(t)] < 0) {
       throw std::logic_error("dds: " + self_ + " publishes " + topic_name(t) +
@@ -89,9 +118,7 @@ class DdsPort : public Port {
       session_.write(writers_[static_cast<int>(t)], m);
     }
   }
-  TimeNs now() const override { return realtime_ns(); }
 
- private:
   DdsSession& session_;
   const std::array<int, kTopicCount>& writers_;
   DelayedWriter& delayed_;

@@ -1,0 +1,116 @@
+#include "launcher/swarm_run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <thread>
+
+#include "common/io/run_directory.h"
+#include "common/transport/dds/dds_transport.h"
+#include "common/transport/topology.h"
+#include "launcher/collector.h"
+#include "launcher/shm_cleanup.h"
+#include "launcher/supervisor.h"
+
+namespace skyweave {
+namespace {
+
+// A run id unique on this machine: the launcher's pid and the start time.
+std::string make_run_id() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return "swarm-" + std::to_string(::getpid()) + "-" +
+         std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count());
+}
+
+// dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
+// not share a domain; Fast DDS maps domains above 232 to invalid UDP ports.
+int pick_domain(const Config& c, const std::string& run_id) {
+  if (c.dds.domain != 0) return c.dds.domain;
+  return 1 + static_cast<int>(std::hash<std::string>{}(run_id) % 200);
+}
+
+}  // namespace
+
+std::string program_dir() {
+  return std::filesystem::canonical("/proc/self/exe").parent_path().string();
+}
+
+void run_swarm(const Config& base, const SwarmOptions& options) {
+  Config config = base;
+  const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
+  config.dds.domain = pick_domain(base, run_id);
+  const int n = config.scenario.uavs.count;
+
+  RunDirectory run(options.out_dir);
+  std::vector<std::string> sources{"env", "bs"};
+  for (int id = 1; id <= n; ++id) sources.push_back(uav_name(id));
+  Collector collector(config, run, CollectorOptions{"swarm", options.episodes, sources, true});
+  const std::string config_path = (run.path() / "config.yaml").string();
+  std::filesystem::create_directories(run.path() / "logs");
+
+  // Children read the run's resolved config.yaml: every process sees exactly the same scenario.
+  const std::string bin = program_dir();
+  auto child = [&](const std::string& name, const std::string& program,
+                   std::vector<std::string> extra) {
+    std::vector<std::string> argv{bin + "/" + program, "--config", config_path, "--run-id",
+                                  run_id, "--discovery-timeout",
+                                  std::to_string(options.discovery_timeout_s)};
+    if (!options.dds_profile.empty()) argv.insert(argv.end(), {"--dds-profile", options.dds_profile});
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    std::string log = name;
+    for (char& ch : log) ch = ch == ' ' ? '-' : ch;
+    return ChildSpec{name, argv, {}, (run.path() / "logs" / (log + ".log")).string()};
+  };
+  std::vector<ChildSpec> children;
+  children.push_back(child("env", "skyweave-env", {"--episodes", std::to_string(options.episodes)}));
+  children.push_back(child("bs", "skyweave-bs", {}));
+  for (int id = 1; id <= n; ++id) {
+    children.push_back(
+        child(uav_name(id), "skyweave-uav", {"--id", std::to_string(id), "--policy", options.policy}));
+  }
+
+  InterruptFlag interrupt;
+  Supervisor supervisor(std::move(children));
+  const auto start = std::chrono::steady_clock::now();
+  std::string failure;
+  try {
+    supervisor.start();
+    DdsOptions dds;
+    dds.run_id = run_id;
+    dds.self = "launcher";
+    dds.topology = swarm_topology(n);
+    dds.dds = config.dds;
+    dds.profile_file = options.dds_profile;
+    dds.stall_s = config.clock.stall_s;
+    dds.discovery_timeout_s = options.discovery_timeout_s;
+    // Checked by the DDS loop between messages: a dead child or Ctrl-C ends the run at once
+    // instead of after the stall timeout.
+    dds.watchdog = [&]() -> std::optional<std::string> {
+      if (interrupt.requested()) return "interrupted by " + signal_name(interrupt.signal_number());
+      return supervisor.poll();
+    };
+    run_role_over_dds(collector, dds);
+    // Every role sent its final metrics: the children exit on their own.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!supervisor.all_exited_ok() && std::chrono::steady_clock::now() < deadline) {
+      if (auto f = supervisor.poll()) throw std::runtime_error(*f);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (!supervisor.all_exited_ok()) throw std::runtime_error("children did not exit after the run");
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  collector.set_wall_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  supervisor.stop_all();
+  remove_stale_fastdds_shm();
+  if (!failure.empty()) {
+    throw std::runtime_error("swarm stopped: " + failure + " (logs in " +
+                             (run.path() / "logs").string() + ")");
+  }
+  collector.write_summary();
+}
+
+}  // namespace skyweave

@@ -1,0 +1,28 @@
+// `skyweave swarm`: the env, N UAV processes and the BS as separate processes on this machine,
+// talking over Fast DDS on a domain and run id of their own; the launcher joins the domain as the
+// collector and writes the run directory (SPEC sections 6, 7). On Ctrl-C or the failure of any
+// child it stops every child, removes the run's Fast DDS shared-memory segments and exits non-zero.
+#pragma once
+
+#include <string>
+
+#include "common/io/config.h"
+
+namespace skyweave {
+
+struct SwarmOptions {
+  std::string policy = "hover";
+  int episodes = 1;
+  std::string out_dir;
+  std::string dds_profile;
+  std::string run_id;  // empty: "swarm-PID-MILLISECONDS"
+  double discovery_timeout_s = 60.0;
+};
+
+// Throws std::runtime_error naming the failed process ("uav 2 was killed by signal 9 (SIGKILL)").
+void run_swarm(const Config& config, const SwarmOptions& options);
+
+// The folder of the running executable: skyweave-env, -uav and -bs are looked up beside it.
+std::string program_dir();
+
+}  // namespace skyweave

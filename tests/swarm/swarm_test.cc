@@ -1,0 +1,178 @@
+// `skyweave swarm` end to end: real processes over real Fast DDS on loopback (no mocks). The core
+// test of the distribution (SPEC section 6): lockstep swarm and sim give byte-identical CSVs.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "launcher/shm_cleanup.h"
+#include "tests/launcher/cli_util.h"
+
+namespace skyweave {
+namespace {
+
+using testing::read_file;
+using testing::run_skyweave;
+using testing::scratch;
+namespace fs = std::filesystem;
+
+const std::string kPaper = std::string(SKYWEAVE_SOURCE_DIR) + "/configs/paper.yaml";
+
+std::string common_args(int uavs, const std::string& extra) {
+  return "--config " + kPaper + " --episodes 2 --seed 11 --uavs " + std::to_string(uavs) +
+         " --policy random --set episode.slots=50 --set clock.stall_s=20 " + extra;
+}
+
+void expect_same_csvs(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"episodes.csv", "slots.csv"}) {
+    const std::string x = read_file(a / f), y = read_file(b / f);
+    ASSERT_GT(x.size(), 100u) << a / f;
+    EXPECT_TRUE(x == y) << f << " differs between " << a << " and " << b;
+  }
+}
+
+struct Case {
+  int uavs;
+  const char* transport;
+};
+
+class SwarmEqualsSim : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
+  const Case c = GetParam();
+  const fs::path dir = scratch("swarm-" + std::to_string(c.uavs) + "-" + c.transport);
+  const std::string args = common_args(c.uavs, std::string("--set dds.transport=") + c.transport);
+  const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto swarm = run_skyweave("swarm " + args + " --out " + (dir / "swarm").string());
+  ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
+  expect_same_csvs(dir / "sim", dir / "swarm");
+  const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
+  EXPECT_EQ(summary["mode"], "swarm");
+  EXPECT_GT(summary["topics"]["skyweave/action"]["messages"].get<long>(), 0);
+  EXPECT_GT(summary["topics"]["skyweave/observation"]["bytes"].get<long>(), 0);
+  EXPECT_TRUE(summary["slot_latency_us"].is_object());
+  EXPECT_GT(summary["rss_mb_max"].get<double>(), 1.0);
+  EXPECT_TRUE(summary["rejected"].empty()) << summary.dump();
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,
+                         ::testing::Values(Case{1, "default"}, Case{3, "default"},
+                                           Case{8, "default"}, Case{3, "udp"}, Case{3, "shm"}),
+                         [](const auto& info) {
+                           return "N" + std::to_string(info.param.uavs) + "_" + info.param.transport;
+                         });
+
+TEST(Swarm, RealtimeWithReportLatencyMeasuresReportAge) {
+  const fs::path dir = scratch("swarm-realtime");
+  const auto r = run_skyweave(
+      "swarm --config " + kPaper + " --episodes 1 --policy random --set episode.slots=40 "
+      "--set clock.mode=realtime --set clock.slot_ms=50 --set latency.u2b_ms=120 --out " +
+      (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read_file(dir / "run" / "summary.json"));
+  EXPECT_EQ(summary["clock"], "realtime");
+  EXPECT_GE(summary["report_age_ms"]["p50"].get<double>(), 120.0) << summary.dump();
+  // Reports held back 120 ms arrive two or more 50 ms slots late: the BS forms on stale reports.
+  EXPECT_GE(summary["report_age_slots"]["p50"].get<double>(), 2.0) << summary.dump();
+  EXPECT_GT(summary["formations_on_stale_reports"].get<long>(), 0);
+  // 40 slots were stepped, with every row written.
+  const std::string slots = read_file(dir / "run" / "slots.csv");
+  EXPECT_EQ(std::count(slots.begin(), slots.end(), '\n'), 1 + 40 * 3);
+}
+
+TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {
+  const fs::path dir = scratch("swarm-rogue");
+  const int domain = 150 + ::getpid() % 50;
+  const std::string run_id = "rogue-test-" + std::to_string(::getpid());
+  // Reports held back 20 ms make each lockstep slot last at least that, so the rogue, started
+  // first, is in the domain long before slot 30.
+  const std::string sets = "--set episode.slots=60 --set latency.u2b_ms=20 --set dds.domain=" +
+                           std::to_string(domain);
+  const std::string args = "--config " + kPaper + " --episodes 1 --seed 5 --policy random " + sets;
+  ASSERT_EQ(run_skyweave("sim " + args + " --out " + (dir / "clean").string()).exit_code, 0);
+  ASSERT_EQ(run_skyweave("config resolve --config " + kPaper + " " + sets + " > " +
+                         (dir / "config.yaml").string()).exit_code, 0);
+
+  std::string rogue_out;
+  std::thread rogue([&] {
+    const std::string cmd = std::string(SKYWEAVE_ROGUE) + " --config " +
+                            (dir / "config.yaml").string() + " --run-id " + run_id +
+                            " --at-slot 30 2>&1";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    char buf[512];
+    while (p && std::fgets(buf, sizeof buf, p)) rogue_out += buf;
+    if (p) ::pclose(p);
+  });
+  const auto swarm = run_skyweave("swarm " + args + " --run-id " + run_id + " --out " +
+                                  (dir / "swarm").string());
+  rogue.join();
+  ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
+  expect_same_csvs(dir / "clean", dir / "swarm");
+  const auto rejected = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"))["rejected"];
+  EXPECT_EQ(rejected.value("unknown_uav", 0), 1) << rejected.dump() << rogue_out;
+  EXPECT_EQ(rejected.value("non_finite", 0), 1) << rejected.dump();
+  EXPECT_EQ(rejected.value("wrong_run", 0), 1) << rejected.dump();
+  EXPECT_EQ(rejected.value("future_slot", 0), 1) << rejected.dump();
+}
+
+// pids of live processes whose command line contains `needle`.
+std::vector<pid_t> processes_with(const std::string& needle) {
+  std::vector<pid_t> pids;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_file(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(needle) != std::string::npos && cmdline.find("skyweave-") != std::string::npos) {
+      pids.push_back(std::stoi(name));
+    }
+  }
+  return pids;
+}
+
+TEST(Swarm, KillingAUavStopsTheSwarmNamingItAndLeavesNothingBehind) {
+  const fs::path dir = scratch("swarm-kill");
+  const std::string run_id = "kill-test-" + std::to_string(::getpid());
+  const auto shm_before = list_fastdds_shm_segments();
+  testing::CommandResult result;
+  std::thread launcher([&] {
+    result = run_skyweave("swarm --config " + kPaper + " --episodes 1000 --policy random "
+                          "--set latency.u2b_ms=5 --set clock.stall_s=10 --run-id " + run_id +
+                          " --out " + (dir / "run").string());
+  });
+  // Wait until the run is stepping (episode rows appear), then kill uav 2.
+  pid_t victim = 0;
+  for (int i = 0; i < 600 && !victim; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const std::string episodes = read_file(dir / "run" / "episodes.csv");
+    if (std::count(episodes.begin(), episodes.end(), '\n') < 2) continue;
+    const auto pids = processes_with("--id 2 ");
+    for (pid_t p : pids) {
+      const std::string cmd = read_file("/proc/" + std::to_string(p) + "/cmdline");
+      if (cmd.find(run_id) != std::string::npos) victim = p;
+    }
+  }
+  ASSERT_NE(victim, 0) << "uav 2 never ran";
+  const auto killed_at = std::chrono::steady_clock::now();
+  ::kill(victim, SIGKILL);
+  launcher.join();
+  const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.output.find("uav 2"), std::string::npos) << result.output;
+  EXPECT_LT(stop_s, 10.0);
+  EXPECT_TRUE(processes_with(run_id).empty()) << "a child of the run is still alive";
+  const auto shm_after = list_fastdds_shm_segments();
+  for (const auto& seg : shm_after) {
+    EXPECT_NE(std::find(shm_before.begin(), shm_before.end(), seg), shm_before.end())
+        << "left behind: " << seg;
+  }
+  // The episodes finished before the kill are kept, each line whole.
+  const std::string episodes = read_file(dir / "run" / "episodes.csv");
+  EXPECT_GE(std::count(episodes.begin(), episodes.end(), '\n'), 2);
+  EXPECT_EQ(episodes.back(), '\n');
+}
+
+}  // namespace
+}  // namespace skyweave

@@ -1,0 +1,91 @@
+// skyweave_rogue: a process that joins a running swarm's domain and publishes bad samples, for the
+// rogue test (issue: every sample is validated, rejected by reason, never applied). At the slot
+// `--at-slot` of episode 0 it publishes, for that slot: an action for a UAV id that does not
+// exist, a NaN action for UAV 1, an action with a wrong run id, and an action for a slot far in
+// the future; then it leaves.
+#include <cmath>
+#include <limits>
+
+#include "common/app/role_process.h"
+#include "common/transport/dds/dds_transport.h"
+#include "common/transport/topology.h"
+
+namespace skyweave {
+namespace {
+
+class Rogue final : public Role {
+ public:
+  Rogue(std::string run_id, int uavs, std::uint32_t at_slot)
+      : run_id_(std::move(run_id)), uavs_(uavs), at_slot_(at_slot) {}
+  std::string name() const override { return "rogue"; }
+  TopicSet subscriptions() const override { return topic_bit(Topic::kSlot); }
+  void start(Port&) override {}
+  bool finished() const override { return done_; }
+  void on_message(const Message& m, Port& out) override {
+    const auto* s = std::get_if<msg::SlotStart>(&m);
+    if (!s || done_) return;
+    if (s->run_end() || s->episode() > 0 || s->slot() > at_slot_) {
+      done_ = true;  // too late: the test will see missing rejections
+      return;
+    }
+    if (s->slot() != at_slot_) return;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.publish(action(static_cast<std::uint16_t>(uavs_ + 7), s->slot(), 0.1, run_id_));
+    out.publish(action(1, s->slot(), nan, run_id_));
+    out.publish(action(2, s->slot(), 0.1, run_id_ + "-other"));
+    out.publish(action(3, s->slot() + 50, 0.1, run_id_));
+    done_ = true;
+  }
+
+ private:
+  msg::UavAction action(std::uint16_t uav, std::uint32_t slot, double ax, const std::string& run) {
+    msg::UavAction a;
+    a.run_id() = run;
+    a.episode(0);
+    a.slot(slot);
+    a.uav(uav);
+    a.ax(ax);
+    a.ay(0.0);
+    a.hop(-1);
+    a.source(msg::ActionSource::SCRIPT);
+    return a;
+  }
+  std::string run_id_;
+  int uavs_;
+  std::uint32_t at_slot_;
+  bool done_ = false;
+};
+
+}  // namespace
+}  // namespace skyweave
+
+int main(int argc, char** argv) {
+  using namespace skyweave;
+  CLI::App app{"skyweave rogue participant (tests only)", "skyweave_rogue"};
+  RoleProcessArgs args;
+  add_role_process_options(app, args);
+  std::uint32_t at_slot = 5;
+  app.add_option("--at-slot", at_slot, "slot of episode 0 at which to publish");
+  try {
+    app.parse(argc, argv);
+    const Config config = load_config(args.config_path, args.sets);
+    Rogue rogue(args.run_id, config.scenario.uavs.count, at_slot);
+    DdsOptions options;
+    options.run_id = args.run_id;
+    options.self = "rogue";
+    // The run's topology plus the rogue, so that the rogue waits for the run to be ready; the
+    // run's own processes never wait for it.
+    options.topology = swarm_topology(config.scenario.uavs.count);
+    options.topology.push_back({"rogue", topic_bit(Topic::kAction) | topic_bit(Topic::kReady),
+                                topic_bit(Topic::kSlot) | topic_bit(Topic::kReady)});
+    options.dds = config.dds;
+    options.discovery_timeout_s = args.discovery_timeout_s;
+    run_role_over_dds(rogue, options);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "skyweave_rogue: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
