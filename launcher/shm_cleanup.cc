@@ -72,9 +72,14 @@ bool lock_is_held(const fs::path& file) {
 std::set<std::string> files_in_use(const std::string& dir_prefix) {
   std::set<std::string> paths;
   std::error_code ec;
+  const std::string self = std::to_string(::getpid());
   for (const auto& entry : fs::directory_iterator("/proc", ec)) {
     const std::string pid = entry.path().filename();
     if (pid.empty() || !std::all_of(pid.begin(), pid.end(), ::isdigit)) continue;
+    // Not the caller: Fast DDS keeps the segments of deleted participants mapped in a process-wide
+    // cache until exit, so the launcher would otherwise keep its whole run's segments alive. A
+    // participant of the caller still alive holds its segments' locks (rule 1).
+    if (pid == self) continue;
     std::ifstream maps(entry.path() / "maps");
     for (std::string line; std::getline(maps, line);) {
       // Only the path field contains '/'; a file unlinked while mapped is already harmless.
