@@ -17,6 +17,7 @@ EnvRole::EnvRole(const Config& config, std::string run_id, int episodes)
       actions_(config.scenario.uavs.count) {}
 
 void EnvRole::start(Port& out) {
+  run_start_ns_ = out.now();
   episode_ = 0;
   env_.reset();
   stats_ = begin_episode(0, config_.scenario.uavs.count);
@@ -177,6 +178,8 @@ void EnvRole::step(Port& out) {
 void EnvRole::end_run(Port& out) {
   msg::Metrics final = final_metrics(run_id_, "env", rejects_);
   add_sample(final, "slot_latency_us", slot_latency_us_);
+  // Time from the first slot to the last, without discovery: what slots/s benchmarks divide by.
+  add_counter(final, "stepping_us", static_cast<std::uint64_t>((out.now() - run_start_ns_) / 1000));
   out.publish(final);
   msg::SlotStart end;
   end.run_id() = run_id_;

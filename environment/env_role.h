@@ -56,6 +56,7 @@ class EnvRole final : public Role {
   SlotId last_formation_slot_{};
   bool have_formation_ = false;
   TimeNs slot_start_ns_ = 0;
+  TimeNs run_start_ns_ = 0;
   std::vector<double> slot_latency_us_;
   RejectCounter rejects_;
   bool finished_ = false;

@@ -73,8 +73,7 @@ std::string Collector::waiting_for() const {
   return missing;
 }
 
-void Collector::write_summary(const std::optional<Percentiles>& override_slot_latency,
-                              bool keep_slot_latency) {
+void Collector::write_summary(bool keep_slot_latency, const std::optional<std::string>& error) {
   RunSummary summary;
   summary.mode = options_.mode;
   summary.clock = config_.clock.mode == ClockMode::kLockstep ? "lockstep" : "realtime";
@@ -83,9 +82,9 @@ void Collector::write_summary(const std::optional<Percentiles>& override_slot_la
   summary.seed = config_.scenario.seed;
   summary.wall_s = wall_s_;
   summary.slots = slots_;
-  summary.slot_latency_us = override_slot_latency ? override_slot_latency
-                            : keep_slot_latency   ? percentiles(samples_["slot_latency_us"])
-                                                  : std::nullopt;
+  summary.slot_latency_us =
+      keep_slot_latency ? percentiles(samples_["slot_latency_us"]) : std::nullopt;
+  summary.error = error;
   summary.report_age_ms = percentiles(samples_["report_age_ms"]);
   summary.report_age_slots = percentiles(samples_["report_age_slots"]);
   constexpr std::string_view kRejected = "rejected.", kTopic = "topic.";
@@ -94,6 +93,7 @@ void Collector::write_summary(const std::optional<Percentiles>& override_slot_la
       if (name.starts_with(kRejected)) summary.rejected[name.substr(kRejected.size())] += value;
       if (name == "rss_kb") summary.rss_mb_max = std::max(summary.rss_mb_max, value / 1024.0);
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
+      if (name == "stepping_us" && options_.mode == "swarm") summary.stepping_s = value / 1e6;
       // topic.NAME.messages / topic.NAME.bytes, NAME itself containing a '/'.
       if (name.starts_with(kTopic)) {
         const std::size_t dot = name.rfind('.');

@@ -44,8 +44,9 @@ class Collector final : public Role {
   // Wall time of the run as the collector saw it, set by the caller for summary.json.
   void set_wall_s(double s) { wall_s_ = s; }
   // Called by the runner once every role finished: writes summary.json.
-  void write_summary(const std::optional<Percentiles>& override_slot_latency = std::nullopt,
-                     bool keep_slot_latency = true);
+  // `error`: the run failed; the summary covers the episodes it finished.
+  void write_summary(bool keep_slot_latency = true,
+                     const std::optional<std::string>& error = std::nullopt);
 
  private:
   void on_slot_rows(const msg::Metrics& m);

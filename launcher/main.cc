@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "common/io/config.h"
+#include "launcher/bench_command.h"
+#include "launcher/collect_run.h"
 #include "launcher/sim_run.h"
 #include "launcher/swarm_run.h"
 #include "uav_agent/scripted_policy.h"
@@ -81,6 +83,41 @@ int main(int argc, char** argv) {
   swarm_cmd->add_option("--discovery-timeout", swarm.discovery_timeout_s,
                         "seconds to wait for every process to be ready");
 
+  RunArgs collect_args;
+  CollectOptions collect;
+  auto* collect_cmd = app.add_subcommand(
+      "collect", "join a run started by hand as its collector and write the run directory");
+  collect_cmd->add_option("--config", collect_args.config_path, "the run's configuration")->required();
+  collect_cmd->add_option("--set", collect_args.sets, "override a config key, KEY=VALUE");
+  collect_cmd->add_option("--run-id", collect.run_id, "the run's id")->required();
+  collect_cmd->add_option("--episodes", collect.episodes, "episodes of the run")
+      ->check(CLI::PositiveNumber);
+  collect_cmd->add_option("--out", collect.out_dir, "run directory to write")->required();
+  collect_cmd->add_option("--dds-profile", collect.dds_profile, "Fast DDS XML profiles file");
+  collect_cmd->add_option("--discovery-timeout", collect.discovery_timeout_s,
+                          "seconds to wait for every process to be ready");
+
+  auto* bench_cmd = app.add_subcommand("bench", "measurements, printed as JSON lines");
+  bench_cmd->require_subcommand(1);
+  RunArgs bench_args;
+  PingPongBench pingpong;
+  auto* pingpong_cmd =
+      bench_cmd->add_subcommand("dds-pingpong", "raw Fast DDS round trip with this project's QoS");
+  pingpong_cmd->add_option("--config", bench_args.config_path, "scenario YAML (for dds.*)");
+  pingpong_cmd->add_option("--set", bench_args.sets, "override a config key, e.g. dds.transport=udp");
+  pingpong_cmd->add_option("--round-trips", pingpong.round_trips, "round trips to time")
+      ->check(CLI::PositiveNumber);
+  SwarmBench swarm_bench;
+  auto* swarm_bench_cmd = bench_cmd->add_subcommand(
+      "swarm", "a lockstep swarm with a scripted policy: slots/s, slot latency, bytes per slot");
+  swarm_bench_cmd->add_option("--config", bench_args.config_path, "scenario YAML");
+  swarm_bench_cmd->add_option("--set", bench_args.sets, "override a config key");
+  swarm_bench_cmd->add_option("--uavs", swarm_bench.uavs, "UAV processes")->check(CLI::Range(1, 1024));
+  swarm_bench_cmd->add_option("--slots", swarm_bench.slots, "slots to step")->check(CLI::PositiveNumber);
+  swarm_bench_cmd->add_option("--policy", swarm_bench.policy, "scripted trajectory policy")
+      ->check(CLI::IsMember(scripted_policy_names()));
+  swarm_bench_cmd->add_option("--out", swarm_bench.out_dir, "keep the run directory here");
+
   auto* config_cmd = app.add_subcommand("config", "inspect configuration");
   config_cmd->require_subcommand(1);
   auto* keys_cmd = config_cmd->add_subcommand("keys", "list every config key (markdown table)");
@@ -114,6 +151,13 @@ int main(int argc, char** argv) {
       swarm.out_dir = swarm_args.out.empty() ? default_out("swarm") : swarm_args.out;
       run_swarm(config, swarm);
       std::cout << "run directory: " << swarm.out_dir << "\n";
+    } else if (*collect_cmd) {
+      run_collect(load(collect_args), collect);
+      std::cout << "run directory: " << collect.out_dir << "\n";
+    } else if (*pingpong_cmd) {
+      bench_dds_pingpong(load(bench_args), pingpong);
+    } else if (*swarm_bench_cmd) {
+      bench_swarm(load(bench_args), swarm_bench);
     } else if (*keys_cmd) {
       std::cout << "| key | default | unit | meaning |\n|---|---|---|---|\n";
       for (const auto& k : config_key_docs()) {

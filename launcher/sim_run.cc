@@ -37,11 +37,20 @@ void run_sim(const Config& config, const SimOptions& options) {
   bus.add(env);
 
   const auto start = std::chrono::steady_clock::now();
-  bus.run();
-  collector.set_wall_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  auto wall_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  try {
+    bus.run();
+  } catch (const std::exception& e) {
+    collector.set_wall_s(wall_s());
+    collector.write_summary(false, std::string("sim stopped: ") + e.what());
+    throw;
+  }
+  collector.set_wall_s(wall_s());
   // In lockstep the virtual clock never moves, so a slot "latency" would read 0: leave it null,
   // as in SPEC section 7 for figures only a distributed run can measure.
-  collector.write_summary(std::nullopt, config.clock.mode == ClockMode::kRealtime);
+  collector.write_summary(config.clock.mode == ClockMode::kRealtime);
 }
 
 }  // namespace skyweave

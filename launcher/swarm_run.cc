@@ -11,6 +11,7 @@
 #include "common/io/run_directory.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/topology.h"
+#include "launcher/collect_run.h"
 #include "launcher/collector.h"
 #include "launcher/shm_cleanup.h"
 #include "launcher/supervisor.h"
@@ -78,14 +79,8 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   std::string failure;
   try {
     supervisor.start();
-    DdsOptions dds;
-    dds.run_id = run_id;
-    dds.self = "launcher";
-    dds.topology = swarm_topology(n);
-    dds.dds = config.dds;
-    dds.profile_file = options.dds_profile;
-    dds.stall_s = config.clock.stall_s;
-    dds.discovery_timeout_s = options.discovery_timeout_s;
+    DdsOptions dds =
+        launcher_dds_options(config, run_id, options.dds_profile, options.discovery_timeout_s);
     // Checked by the DDS loop between messages: a dead child or Ctrl-C ends the run at once
     // instead of after the stall timeout.
     dds.watchdog = [&]() -> std::optional<std::string> {
@@ -107,8 +102,10 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   supervisor.stop_all();
   remove_stale_fastdds_shm();
   if (!failure.empty()) {
-    throw std::runtime_error("swarm stopped: " + failure + " (logs in " +
-                             (run.path() / "logs").string() + ")");
+    const std::string error = "swarm stopped: " + failure + " (logs in " +
+                              (run.path() / "logs").string() + ")";
+    collector.write_summary(true, error);
+    throw std::runtime_error(error);
   }
   collector.write_summary();
 }

@@ -34,6 +34,7 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["seed"] = run.seed;
   j["wall_s"] = run.wall_s;
   j["slots_per_s"] = run.wall_s > 0 ? static_cast<double>(run.slots) / run.wall_s : 0.0;
+  j["stepping_s"] = run.stepping_s > 0 ? nlohmann::json(run.stepping_s) : nlohmann::json(nullptr);
 
   const std::size_t tail = std::max<std::size_t>(1, episodes.size() / 10);
   double reward_sum = 0.0, completion_sum = 0.0, delivered = 0.0, workload = 0.0;
@@ -63,6 +64,7 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["rejected"] = nlohmann::json::object();
   for (const auto& [reason, n] : run.rejected) j["rejected"][reason] = n;
   j["formations_on_stale_reports"] = run.formations_on_stale_reports;
+  if (run.error) j["error"] = *run.error;
   return j.dump(2) + "\n";
 }
 

@@ -27,6 +27,7 @@ struct RunSummary {
   int episodes = 0;
   std::uint64_t seed = 0;
   double wall_s = 0.0;
+  double stepping_s = 0.0;  // first slot to last, without start-up (0: not measured)
   long long slots = 0;
   std::optional<Percentiles> slot_latency_us;
   std::optional<Percentiles> report_age_ms;
@@ -37,6 +38,8 @@ struct RunSummary {
   // Rejected samples by reason, summed over the processes.
   std::map<std::string, std::uint64_t> rejected;
   std::uint64_t formations_on_stale_reports = 0;
+  // Set when the run failed: the summary of what it finished, and why it stopped.
+  std::optional<std::string> error;
 };
 
 // The JSON text; reward, completion and delivery figures come from the episodes:

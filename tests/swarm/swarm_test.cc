@@ -35,6 +35,7 @@ void expect_same_csvs(const fs::path& a, const fs::path& b) {
 struct Case {
   int uavs;
   const char* transport;
+  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.uavs << " UAVs, " << c.transport; }
 };
 
 class SwarmEqualsSim : public ::testing::TestWithParam<Case> {};

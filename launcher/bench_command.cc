@@ -1,0 +1,68 @@
+#include "launcher/bench_command.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common/transport/dds/pingpong.h"
+#include "launcher/swarm_run.h"
+
+namespace skyweave {
+
+void bench_dds_pingpong(const Config& config, const PingPongBench& o) {
+  const PingPongResult r = measure_pingpong(config.dds, o.round_trips);
+  nlohmann::ordered_json j{{"bench", "dds-pingpong"},
+                           {"transport", config.dds.transport},
+                           {"round_trips", r.samples},
+                           {"rtt_us_p50", r.rtt_us_p50},
+                           {"rtt_us_p99", r.rtt_us_p99}};
+  std::cout << j.dump() << std::endl;
+}
+
+void bench_swarm(const Config& base, const SwarmBench& o) {
+  namespace fs = std::filesystem;
+  Config config = base;
+  config.scenario.uavs.count = o.uavs;
+  config.scenario.uavs.start.assign(o.uavs, config.scenario.bs.position);
+  config.waypoints.clear();
+  config.scenario.episode_slots = o.slots;
+  config.clock.mode = ClockMode::kLockstep;
+
+  const PingPongResult rtt = measure_pingpong(config.dds, 1000);
+  const bool temporary = o.out_dir.empty();
+  const fs::path dir = temporary ? fs::temp_directory_path() /
+                                       ("skyweave-bench-" + std::to_string(::getpid()))
+                                 : fs::path(o.out_dir);
+  SwarmOptions swarm;
+  swarm.policy = o.policy;
+  swarm.episodes = 1;
+  swarm.out_dir = dir.string();
+  swarm.discovery_timeout_s = 120.0;
+  run_swarm(config, swarm);
+
+  std::ifstream in(dir / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  const double slots = s["episodes"].get<int>() > 0 ? o.slots : 0;
+  double bytes = 0;
+  for (const auto& [topic, t] : s["topics"].items()) bytes += t["bytes"].get<double>();
+  const double stepping_s = s["stepping_s"].is_number() ? s["stepping_s"].get<double>() : 0.0;
+  const double p50 = s["slot_latency_us"]["p50"].get<double>();
+  nlohmann::ordered_json j{
+      {"bench", "swarm"},
+      {"uavs", o.uavs},
+      {"slots", slots},
+      {"slots_per_s", stepping_s > 0 ? slots / stepping_s : 0.0},
+      {"slot_latency_us", {{"p50", p50}, {"p99", s["slot_latency_us"]["p99"]}}},
+      {"bytes_per_slot", slots > 0 ? bytes / slots : 0.0},
+      {"rtt_us_p50", rtt.rtt_us_p50},
+      {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
+      {"rss_mb_max", s["rss_mb_max"]},
+      {"wall_s", s["wall_s"]}};
+  std::cout << j.dump() << std::endl;
+  if (temporary) fs::remove_all(dir);
+}
+
+}  // namespace skyweave

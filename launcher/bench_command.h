@@ -1,0 +1,26 @@
+// `skyweave bench`: measurements printed as JSON lines, never pass/fail.
+//   dds-pingpong   raw Fast DDS round trip with this project's QoS
+//   swarm          a lockstep swarm with a scripted policy: slots/s, slot latency, bytes per slot,
+//                  next to the raw round trip measured in the same command
+#pragma once
+
+#include <string>
+
+#include "common/io/config.h"
+
+namespace skyweave {
+
+struct PingPongBench {
+  int round_trips = 2000;
+};
+void bench_dds_pingpong(const Config& config, const PingPongBench& options);
+
+struct SwarmBench {
+  int uavs = 3;
+  int slots = 2000;
+  std::string policy = "hover";
+  std::string out_dir;  // empty: a temporary directory, removed afterwards
+};
+void bench_swarm(const Config& config, const SwarmBench& options);
+
+}  // namespace skyweave
