@@ -32,7 +32,8 @@ if(SKYWEAVE_SANITIZE)
 endif()
 
 # Warnings as errors for the project's own code; generated IDL code is built without them.
-set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror)
+# -Wrestrict: GCC 12 at -O3 reports false positives on std::string concatenation (GCC bug 105329).
+set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wno-restrict)
 
 include_directories(${PROJECT_SOURCE_DIR})
 # Every program in one folder: the launcher finds skyweave-env/-uav/-bs next to itself.
