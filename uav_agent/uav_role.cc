@@ -24,6 +24,11 @@ UavRole::UavRole(const Config& config, std::string run_id, int id, const std::st
 
 std::string UavRole::name() const { return uav_name(id_); }
 
+bool UavRole::wants(const Message& m) const {
+  const auto* o = std::get_if<msg::Observation>(&m);
+  return !o || o->uav() == id_ || o->uav() < 1 || o->uav() > config_.scenario.uavs.count;
+}
+
 void UavRole::on_message(const Message& m, Port& out) {
   if (finished_) return;
   if (const auto* o = std::get_if<msg::Observation>(&m)) return on_observation(*o, out);

@@ -29,6 +29,8 @@ class UavRole final : public Role {
   }
   void start(Port&) override {}
   void on_message(const Message& m, Port& out) override;
+  // Its own observation, or one naming no UAV of the run (counted as unknown_uav).
+  bool wants(const Message& m) const override;
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
 

@@ -350,7 +350,7 @@ std::vector<SchemaEntry> build_schema() {
       number("latency.jitter_ms", SKYWEAVE_FIELD(latency.jitter_ms), "0", "ms", non_negative,
              "uniform jitter on the added delays"),
       integer("dds.domain", SKYWEAVE_FIELD(dds.domain), "0", "", Range::closed(0, 232),
-              "DDS domain id"),
+              "DDS domain id; 0 = skyweave swarm picks one per run"),
       choice("dds.transport", SKYWEAVE_FIELD(dds.transport), "default",
              names({"default", "shm", "udp"}), "Fast DDS transport"),
       {"dds.discovery_server", "string", "\"\"", "", "HOST:PORT with PORT in [1, 65535], or empty",

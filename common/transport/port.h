@@ -41,6 +41,10 @@ class Role {
   // Called once when the transport is ready (every expected peer matched).
   virtual void start(Port& out) = 0;
   virtual void on_message(const Message& m, Port& out) = 0;
+  // Whether a sample of a subscribed topic concerns this role at all (another UAV's observation
+  // on the keyed topic does not). Samples it declines are dropped before they cost a wake-up.
+  // Called from transport threads: it may read only what is fixed at construction.
+  virtual bool wants(const Message& /*m*/) const { return true; }
   // Realtime clock: the next time (Port::now() scale) the role wants on_deadline (nullopt: none).
   virtual std::optional<TimeNs> next_deadline() const { return std::nullopt; }
   virtual void on_deadline(TimeNs /*now*/, Port& /*out*/) {}

@@ -151,7 +151,9 @@ class Runner {
       if (me.publishes & topic_bit(t)) writers_[k] = session_.add_writer(t, topic_name(t));
       if (me.subscribes & topic_bit(t)) {
         readers_[k] = session_.add_reader(t, topic_name(t),
-                                          [this](Message&& m) { inbox_.push(std::move(m)); });
+                                          [this](Message&& m) {
+                                            if (role_.wants(m)) inbox_.push(std::move(m));
+                                          });
       }
     }
   }

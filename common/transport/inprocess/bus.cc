@@ -19,7 +19,7 @@ bool InProcessBus::all_finished() const {
 void InProcessBus::deliver(const Message& m) {
   const TopicSet bit = topic_bit(topic_of(m));
   for (Role* r : roles_) {
-    if ((r->subscriptions() & bit) && !r->finished()) r->on_message(m, *this);
+    if ((r->subscriptions() & bit) && !r->finished() && r->wants(m)) r->on_message(m, *this);
   }
 }
 
