@@ -34,6 +34,11 @@ endif()
 # Warnings as errors for the project's own code; generated IDL code is built without them.
 # -Wrestrict: GCC 12 at -O3 reports false positives on std::string concatenation (GCC bug 105329).
 set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wno-restrict)
+if(SKYWEAVE_NATIVE)
+  # GCC 12 reports -Wmaybe-uninitialized inside its own avx512fintrin.h when Eigen's AVX-512 code is
+  # inlined into ours (a false positive in a system header it still attributes to our file).
+  list(APPEND SKYWEAVE_WARNINGS -Wno-maybe-uninitialized)
+endif()
 
 include_directories(${PROJECT_SOURCE_DIR})
 # Every program in one folder: the launcher finds skyweave-env/-uav/-bs next to itself.

@@ -2,6 +2,7 @@
 // over Fast DDS), config (keys, resolve); bench, plot and the experiments arrive with their issues. Exit codes: 0 done,
 // 1 runtime failure, 2 bad command line or configuration (nothing written).
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -60,6 +61,8 @@ std::string default_out(const char* command) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Logs and progress on stderr: stdout carries results (JSON lines of `bench`, YAML of `config`).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("skyweave"));
   CLI::App app{"skyweave: multi-UAV data collection with BO-enhanced MADDPG over DDS"};
   app.require_subcommand(1);
 
