@@ -1,0 +1,101 @@
+// Centralized MADDPG (Lowe et al. 2017; paper section IV-B, eq. 15-18; SPEC section 5):
+// per agent i an actor pi_i(o_i) -> a_i (tanh) and a critic Q_i(o_1..o_N, a_1..a_N) (linear),
+// their target copies, and Adam for each. One update(batch) is, for every agent, one critic TD
+// step (eq. 17) and one actor step (eq. 18), then soft updates of all targets.
+//
+// Config keys (learn.*; defaults SPEC section 2): actor_lr 1e-3, critic_lr 1e-4, gamma 0.95,
+// tau 0.01, batch 256, actor_hidden / critic_hidden {64, 64}, replay_capacity 1e6,
+// warmup (0 = batch), noise_sigma 0.1, epsilon 0.1.
+//
+// Efficiency (the update is the BS's hot loop): the target actions a'_j = pi'_j(o'_j) are computed
+// once per update and shared by all N critics' TD targets; the joint critic inputs are built once
+// and only agent i's action rows are swapped for the actor step; all buffers are members sized at
+// construction, so an update with the configured batch size allocates nothing.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "common/learn/adam.h"
+#include "common/learn/maddpg_grad.h"
+#include "common/learn/mlp.h"
+#include "common/learn/replay.h"
+#include "common/util/rng.h"
+
+namespace skyweave::learn {
+
+struct MaddpgConfig {
+  int agents = 3;
+  int obs_dim = 13;  // 9 + 2 (N - 1), SPEC section 5
+  int act_dim = 2;
+  std::vector<int> actor_hidden{64, 64};
+  std::vector<int> critic_hidden{64, 64};
+  double actor_lr = 1e-3;
+  double critic_lr = 1e-4;
+  double gamma = 0.95;
+  double tau = 0.01;
+  int batch = 256;
+  std::size_t replay_capacity = 1'000'000;
+  std::size_t warmup = 0;  // transitions before the first update; 0 means `batch`
+  double noise_sigma = 0.1;
+  double epsilon = 0.1;
+
+  std::size_t warmup_transitions() const { return warmup > 0 ? warmup : std::size_t(batch); }
+  int critic_input_dim() const { return agents * (obs_dim + act_dim); }
+  ReplayShape replay_shape() const { return {agents, obs_dim, act_dim}; }
+};
+
+struct MaddpgAgent {
+  Mlp actor;
+  Mlp critic;
+  Mlp target_actor;
+  Mlp target_critic;
+  Adam actor_opt;
+  Adam critic_opt;
+};
+
+class Maddpg {
+ public:
+  // Xavier-initializes, per agent in order, the actor then the critic from init_rng; the targets
+  // start as copies.
+  Maddpg(MaddpgConfig config, Rng& init_rng);
+
+  void update(const ReplayBatch& batch);
+
+  // Batch-1 actor inference pi_i(o_i), noise-free. The result stays valid until the next act().
+  const Eigen::VectorXf& act(int i, const Eigen::Ref<const Eigen::VectorXf>& obs);
+
+  // Floating-point operations of one update(): 2 x the multiply-adds of every matrix product in
+  // its forward and backward passes (bias adds and activations not counted).
+  double update_flops() const;
+
+  const MaddpgConfig& config() const { return config_; }
+  int agents() const { return config_.agents; }
+  MaddpgAgent& agent(int i) { return agents_[i]; }
+  const MaddpgAgent& agent(int i) const { return agents_[i]; }
+  // Losses of the last update, per agent: TD loss (eq. 17) and -mean Q (eq. 18).
+  const std::vector<float>& critic_loss() const { return critic_loss_; }
+  const std::vector<float>& actor_loss() const { return actor_loss_; }
+
+ private:
+  void resize_buffers(int batch);
+
+  MaddpgConfig config_;
+  std::vector<MaddpgAgent> agents_;
+  // Scratch, sized for config_.batch; reused by every agent in turn.
+  Mlp::Workspace actor_ws_;
+  Mlp::Workspace critic_ws_;
+  Mlp::Workspace act_ws_;
+  GradScratch<float> scratch_;
+  Eigen::MatrixXf critic_input_;       // [o; a] from the batch
+  Eigen::MatrixXf next_critic_input_;  // [o'; a'], a'_j = pi'_j(o'_j)
+  Eigen::MatrixXf policy_input_;       // [o; a] with agent i's rows replaced by pi_i(o_i)
+  Eigen::MatrixXf y_;                  // 1 x B TD targets
+  Eigen::VectorXf actor_grad_;
+  Eigen::VectorXf critic_grad_;
+  Eigen::VectorXf action_;
+  std::vector<float> critic_loss_;
+  std::vector<float> actor_loss_;
+};
+
+}  // namespace skyweave::learn

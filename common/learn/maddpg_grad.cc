@@ -1,0 +1,62 @@
+// Eq. 17 and eq. 18 gradients (see maddpg_grad.h), instantiated for float (training) and
+// double (finite-difference checks).
+#include "common/learn/maddpg_grad.h"
+
+namespace skyweave::learn {
+namespace {
+
+template <typename T>
+void fill_dq(GradScratch<T>& scratch, Eigen::Index batch) {
+  if (scratch.dq.cols() != batch) scratch.dq.resize(1, batch);
+}
+
+}  // namespace
+
+template <typename T>
+T critic_td_gradient(const MlpT<T>& critic, const typename MlpT<T>::ConstInput& critic_input,
+                     const typename MlpT<T>::ConstInput& y, typename MlpT<T>::Workspace& critic_ws,
+                     GradScratch<T>& scratch, T* grad) {
+  const Eigen::Index batch = critic_input.cols();
+  fill_dq(scratch, batch);
+  const auto& q = critic.forward(critic_input, critic_ws);
+  // d/dQ mean (Q - y)^2 = 2 (Q - y) / B.
+  scratch.dq = (T(2) / static_cast<T>(batch)) * (q - y);
+  const T loss = (q - y).squaredNorm() / static_cast<T>(batch);
+  critic.backward(critic_input, scratch.dq, critic_ws, grad, InputRows{});
+  return loss;
+}
+
+template <typename T>
+T actor_gradient(const MlpT<T>& actor, const MlpT<T>& critic,
+                 const typename MlpT<T>::ConstInput& obs_i,
+                 Eigen::Ref<typename MlpT<T>::Matrix> critic_input, int action_row,
+                 typename MlpT<T>::Workspace& actor_ws, typename MlpT<T>::Workspace& critic_ws,
+                 GradScratch<T>& scratch, T* grad) {
+  const Eigen::Index batch = critic_input.cols();
+  const int act_dim = actor.output_dim();
+  fill_dq(scratch, batch);
+  critic_input.middleRows(action_row, act_dim) = actor.forward(obs_i, actor_ws);
+  const auto& q = critic.forward(critic_input, critic_ws);
+  const T loss = -q.sum() / static_cast<T>(batch);
+  scratch.dq.setConstant(T(-1) / static_cast<T>(batch));
+  // dL/da_i only: the critic's own parameters are not trained by this step.
+  critic.backward(critic_input, scratch.dq, critic_ws, nullptr, InputRows{action_row, act_dim});
+  actor.backward(obs_i, critic_ws.input_grad, actor_ws, grad, InputRows{});
+  return loss;
+}
+
+template float critic_td_gradient<float>(const Mlp&, const Mlp::ConstInput&, const Mlp::ConstInput&,
+                                         Mlp::Workspace&, GradScratch<float>&, float*);
+template double critic_td_gradient<double>(const MlpT<double>&, const MlpT<double>::ConstInput&,
+                                           const MlpT<double>::ConstInput&,
+                                           MlpT<double>::Workspace&, GradScratch<double>&, double*);
+template float actor_gradient<float>(const Mlp&, const Mlp&, const Mlp::ConstInput&,
+                                     Eigen::Ref<Mlp::Matrix>, int, Mlp::Workspace&, Mlp::Workspace&,
+                                     GradScratch<float>&, float*);
+template double actor_gradient<double>(const MlpT<double>&, const MlpT<double>&,
+                                       const MlpT<double>::ConstInput&,
+                                       Eigen::Ref<MlpT<double>::Matrix>, int,
+                                       MlpT<double>::Workspace&, MlpT<double>::Workspace&,
+                                       GradScratch<double>&, double*);
+
+}  // namespace skyweave::learn
