@@ -31,10 +31,6 @@ class UavRole final : public Role {
   void on_message(const Message& m, Port& out) override;
   // Its own observation, or one naming no UAV of the run (counted as unknown_uav).
   bool wants(const Message& m) const override;
-  std::optional<std::uint16_t> key_filter(Topic t) const override {
-    if (t == Topic::kObservation) return static_cast<std::uint16_t>(id_);
-    return std::nullopt;
-  }
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
 

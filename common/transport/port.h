@@ -45,9 +45,6 @@ class Role {
   // on the keyed topic does not). Samples it declines are dropped before they cost a wake-up.
   // Called from transport threads: it may read only what is fixed at construction.
   virtual bool wants(const Message& /*m*/) const { return true; }
-  // For a keyed per-UAV topic, the one `uav` key this role reads (its own observation); the DDS
-  // adapter then subscribes to that instance only. nullopt: every sample of the topic.
-  virtual std::optional<std::uint16_t> key_filter(Topic /*t*/) const { return std::nullopt; }
   // Realtime clock: the next time (Port::now() scale) the role wants on_deadline (nullopt: none).
   virtual std::optional<TimeNs> next_deadline() const { return std::nullopt; }
   virtual void on_deadline(TimeNs /*now*/, Port& /*out*/) {}

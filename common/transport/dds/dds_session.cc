@@ -10,11 +10,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
-#include <fastdds/dds/topic/IContentFilter.hpp>
-#include <fastdds/dds/topic/IContentFilterFactory.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <mutex>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <stdexcept>
@@ -42,88 +38,6 @@ class ReaderListener : public fdds::DataReaderListener {
   DdsSession::SampleHandler handler_;
 };
 
-// The filter class of add_keyed_reader: passes the samples whose `uav` key equals the parameter.
-// Every participant registers it, so a writer filters for its remote readers (writer-side
-// filtering) and an observation for UAV j is never sent to UAV i. A writer evaluates each sample
-// once per filtered reader; the key of the last sample is cached so it is decoded only once.
-constexpr const char* kKeyFilterClass = "SKYWEAVE_UAV_KEY";
-
-class KeyFilterFactory;
-
-class KeyFilter final : public fdds::IContentFilter {
- public:
-  KeyFilter(const KeyFilterFactory& factory, const fdds::TopicDataType* type, std::uint16_t key)
-      : factory_(factory), type_(type), key_(key) {}
-  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo& info,
-                const GUID_t&) const override;
-
- private:
-  const KeyFilterFactory& factory_;
-  const fdds::TopicDataType* type_;
-  std::uint16_t key_;
-};
-
-class KeyFilterFactory final : public fdds::IContentFilterFactory {
- public:
-  ReturnCode_t create_content_filter(const char*, const char* type_name,
-                                     const fdds::TopicDataType* data_type, const char*,
-                                     const ParameterSeq& parameters,
-                                     fdds::IContentFilter*& filter) override {
-    if (parameters.length() != 1) return ReturnCode_t::RETCODE_BAD_PARAMETER;
-    const std::string name = type_name;
-    if (name != "skyweave::msg::Observation" && name != "skyweave::msg::Policy") {
-      return ReturnCode_t::RETCODE_UNSUPPORTED;
-    }
-    try {
-      const unsigned long key = std::stoul(parameters[0]);
-      if (key > 0xffff) return ReturnCode_t::RETCODE_BAD_PARAMETER;
-      // A parameter update replaces the old instance; IContentFilter's destructor is not virtual,
-      // so delete through the concrete type (every instance here is a KeyFilter).
-      delete static_cast<KeyFilter*>(filter);
-      filter = new KeyFilter(*this, data_type, static_cast<std::uint16_t>(key));
-    } catch (const std::exception&) {
-      return ReturnCode_t::RETCODE_BAD_PARAMETER;
-    }
-    return ReturnCode_t::RETCODE_OK;
-  }
-  ReturnCode_t delete_content_filter(const char*, fdds::IContentFilter* filter) override {
-    delete static_cast<KeyFilter*>(filter);
-    return ReturnCode_t::RETCODE_OK;
-  }
-
-  // The `uav` key of a serialized Observation or Policy.
-  std::uint16_t key_of(const fdds::TopicDataType* type,
-                       const fdds::IContentFilter::SerializedPayload& payload,
-                       const fdds::IContentFilter::FilterSampleInfo& info) const {
-    std::lock_guard lock(mutex_);
-    if (have_last_ && info.sample_identity == last_identity_) return last_key_;
-    auto* data = const_cast<fdds::IContentFilter::SerializedPayload*>(&payload);  // deserialize only reads it
-    std::uint16_t key = 0;
-    if (type->getName() == std::string("skyweave::msg::Observation")) {
-      msg::Observation o;
-      if (const_cast<fdds::TopicDataType*>(type)->deserialize(data, &o)) key = o.uav();
-    } else {
-      msg::Policy p;
-      if (const_cast<fdds::TopicDataType*>(type)->deserialize(data, &p)) key = p.uav();
-    }
-    last_identity_ = info.sample_identity;
-    last_key_ = key;
-    have_last_ = true;
-    return key;
-  }
-
- private:
-  mutable std::mutex mutex_;  // writers of several topics may evaluate at once
-  mutable bool have_last_ = false;
-  mutable fdds::IContentFilter::FilterSampleInfo::SampleIdentity last_identity_;
-  mutable std::uint16_t last_key_ = 0;
-};
-
-bool KeyFilter::evaluate(const SerializedPayload& payload, const FilterSampleInfo& info,
-                         const GUID_t&) const {
-  return factory_.key_of(type_, payload, info) == key_;
-}
-
 struct Writer {
   fdds::DataWriter* writer;
   Topic kind;
@@ -139,7 +53,6 @@ struct Reader {
 
 struct DdsSession::Impl {
   DdsConfig dds;
-  KeyFilterFactory key_filter;  // outlives the participant (destroy() runs first)
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
@@ -200,10 +113,6 @@ DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
   }
   // From here on the destructor does not run if we throw: clean up by hand.
   try {
-    if (impl_->participant->register_content_filter_factory(kKeyFilterClass, &impl_->key_filter) !=
-        ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("dds: cannot register the UAV key filter");
-    }
     impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
@@ -234,22 +143,6 @@ DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& top
   // Listening to data_available only; every other status goes to the (absent) parent listeners.
   fdds::DataReader* reader = impl_->subscriber->create_datareader(
       impl_->topic(kind, topic), qos, listener.get(), fdds::StatusMask::data_available());
-  if (reader == nullptr) throw std::runtime_error("dds: cannot create a reader on " + topic);
-  impl_->readers.push_back({reader, std::move(listener)});
-  return static_cast<EndpointId>(impl_->readers.size() - 1);
-}
-
-DdsSession::EndpointId DdsSession::add_keyed_reader(Topic kind, const std::string& topic,
-                                                    std::uint16_t key, SampleHandler on_sample) {
-  fdds::DataReaderQos qos = impl_->subscriber->get_default_datareader_qos();
-  apply_reader_qos(qos, kind, impl_->dds);
-  fdds::ContentFilteredTopic* filtered = impl_->participant->create_contentfilteredtopic(
-      topic + "/uav" + std::to_string(key), impl_->topic(kind, topic), "uav",
-      {std::to_string(key)}, kKeyFilterClass);
-  if (filtered == nullptr) throw std::runtime_error("dds: cannot filter " + topic + " by uav key");
-  auto listener = std::make_unique<ReaderListener>(take_function(kind), std::move(on_sample));
-  fdds::DataReader* reader = impl_->subscriber->create_datareader(
-      filtered, qos, listener.get(), fdds::StatusMask::data_available());
   if (reader == nullptr) throw std::runtime_error("dds: cannot create a reader on " + topic);
   impl_->readers.push_back({reader, std::move(listener)});
   return static_cast<EndpointId>(impl_->readers.size() - 1);

@@ -32,10 +32,6 @@ class DdsSession {
   // `kind` gives the sample type and the QoS; `topic` the DDS topic name.
   EndpointId add_writer(Topic kind, const std::string& topic);
   EndpointId add_reader(Topic kind, const std::string& topic, SampleHandler on_sample);
-  // A reader of only the instance whose `uav` key is `key` (a keyed per-UAV topic): a content
-  // filtered topic that the writers evaluate on their side, so other UAVs' samples never travel.
-  EndpointId add_keyed_reader(Topic kind, const std::string& topic, std::uint16_t key,
-                              SampleHandler on_sample);
 
   // The CDR size `m` takes on the wire (what TransportStats counts).
   std::uint32_t serialized_size(const Message& m) const;

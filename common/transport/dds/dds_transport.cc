@@ -150,12 +150,10 @@ class Runner {
       const auto t = static_cast<Topic>(k);
       if (me.publishes & topic_bit(t)) writers_[k] = session_.add_writer(t, topic_name(t));
       if (me.subscribes & topic_bit(t)) {
-        auto handler = [this](Message&& m) {
-          if (role_.wants(m)) inbox_.push(std::move(m));
-        };
-        const std::optional<std::uint16_t> key = role_.key_filter(t);
-        readers_[k] = key ? session_.add_keyed_reader(t, topic_name(t), *key, handler)
-                          : session_.add_reader(t, topic_name(t), handler);
+        readers_[k] = session_.add_reader(t, topic_name(t),
+                                          [this](Message&& m) {
+                                            if (role_.wants(m)) inbox_.push(std::move(m));
+                                          });
       }
     }
   }

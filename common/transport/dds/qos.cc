@@ -164,9 +164,6 @@ void apply_writer_qos(fdds::DataWriterQos& qos, Topic kind, const DdsConfig& dds
   apply_limits(qos.resource_limits(), q);
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   apply_reliability_timing(qos);
-  // Writer-side filtering for every UAV's keyed reader (Fast DDS allows 32 by default).
-  qos.writer_resource_limits().reader_filters_allocation =
-      eprosima::fastrtps::ResourceLimitedContainerConfig(0, 1024, 1);
   if (!data_sharing_allowed(dds)) qos.data_sharing().off();
 }
 
