@@ -73,6 +73,9 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
         child(uav_name(id), "skyweave-uav", {"--id", std::to_string(id), "--policy", options.policy}));
   }
 
+  // Segments left by an earlier run whose launcher was itself killed (its children died with it,
+  // through PDEATHSIG, but nobody cleaned up after them).
+  remove_stale_fastdds_shm();
   InterruptFlag interrupt;
   Supervisor supervisor(std::move(children));
   const auto start = std::chrono::steady_clock::now();
