@@ -1,6 +1,6 @@
 // `skyweave`: the launcher. Subcommands: sim (one process, no DDS), swarm (one process per role
-// over Fast DDS), config (keys, resolve); bench, plot and the experiments arrive with their issues. Exit codes: 0 done,
-// 1 runtime failure, 2 bad command line or configuration (nothing written).
+// over Fast DDS), collect, bench, config. Exit codes: 0 done, 1 runtime failure, 2 bad command
+// line or configuration (nothing written).
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -15,6 +15,7 @@
 
 #include "common/io/config.h"
 #include "launcher/bench_command.h"
+#include "launcher/bench_learn.h"
 #include "launcher/collect_run.h"
 #include "launcher/sim_run.h"
 #include "launcher/swarm_run.h"
@@ -121,6 +122,23 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(scripted_policy_names()));
   swarm_bench_cmd->add_option("--out", swarm_bench.out_dir, "keep the run directory here");
 
+  MaddpgBench maddpg_bench;
+  auto* maddpg_cmd = bench_cmd->add_subcommand(
+      "maddpg-update", "MADDPG updates per second (every agent: critic step, actor step, targets)");
+  maddpg_cmd->add_option("--agents", maddpg_bench.agents, "agents N")->check(CLI::Range(1, 256));
+  maddpg_cmd->add_option("--obs-dim", maddpg_bench.obs_dim, "observation size per agent")
+      ->check(CLI::PositiveNumber);
+  maddpg_cmd->add_option("--act-dim", maddpg_bench.act_dim, "action size per agent")
+      ->check(CLI::PositiveNumber);
+  maddpg_cmd->add_option("--hidden", maddpg_bench.hidden, "units of both hidden layers")
+      ->check(CLI::PositiveNumber);
+  maddpg_cmd->add_option("--batch", maddpg_bench.batch, "batch size")->check(CLI::PositiveNumber);
+  maddpg_cmd->add_option("--threads", maddpg_bench.threads, "Eigen threads")->check(CLI::PositiveNumber);
+  maddpg_cmd->add_option("--updates", maddpg_bench.updates, "updates to time")
+      ->check(CLI::PositiveNumber);
+  maddpg_cmd->add_flag("--actor-infer", maddpg_bench.actor_infer,
+                       "time batch-1 actor forward passes instead");
+
   auto* config_cmd = app.add_subcommand("config", "inspect configuration");
   config_cmd->require_subcommand(1);
   auto* keys_cmd = config_cmd->add_subcommand("keys", "list every config key (markdown table)");
@@ -161,6 +179,8 @@ int main(int argc, char** argv) {
       bench_dds_pingpong(load(bench_args), pingpong);
     } else if (*swarm_bench_cmd) {
       bench_swarm(load(bench_args), swarm_bench);
+    } else if (*maddpg_cmd) {
+      bench_maddpg_update(maddpg_bench);
     } else if (*keys_cmd) {
       std::cout << "| key | default | unit | meaning |\n|---|---|---|---|\n";
       for (const auto& k : config_key_docs()) {
