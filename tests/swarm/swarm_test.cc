@@ -87,9 +87,9 @@ TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {
   const fs::path dir = scratch("swarm-rogue");
   const int domain = 150 + ::getpid() % 50;
   const std::string run_id = "rogue-test-" + std::to_string(::getpid());
-  // Reports held back 20 ms make each lockstep slot last at least that, so the rogue, started
-  // first, is in the domain long before slot 30.
-  const std::string sets = "--set episode.slots=60 --set latency.u2b_ms=20 --set dds.domain=" +
+  // Reports held back 50 ms make each lockstep slot last at least that, so the rogue, started
+  // first, is in the domain long before slot 30 (1.5 s after the first slot).
+  const std::string sets = "--set episode.slots=60 --set latency.u2b_ms=50 --set dds.domain=" +
                            std::to_string(domain);
   const std::string args = "--config " + kPaper + " --episodes 1 --seed 5 --policy random " + sets;
   ASSERT_EQ(run_skyweave("sim " + args + " --out " + (dir / "clean").string()).exit_code, 0);

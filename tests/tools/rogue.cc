@@ -73,11 +73,13 @@ int main(int argc, char** argv) {
     DdsOptions options;
     options.run_id = args.run_id;
     options.self = "rogue";
-    // The run's topology plus the rogue, so that the rogue waits for the run to be ready; the
-    // run's own processes never wait for it.
-    options.topology = swarm_topology(config.scenario.uavs.count);
-    options.topology.push_back({"rogue", topic_bit(Topic::kAction) | topic_bit(Topic::kReady),
-                                topic_bit(Topic::kSlot) | topic_bit(Topic::kReady)});
+    // Only the env and the rogue: the rogue waits for the env's endpoints, not for the whole run
+    // (the run does not wait for the rogue either; it must just be in the domain by --at-slot).
+    options.topology = {
+        {"env", topic_bit(Topic::kSlot) | topic_bit(Topic::kReady),
+         topic_bit(Topic::kAction) | topic_bit(Topic::kReady)},
+        {"rogue", topic_bit(Topic::kAction) | topic_bit(Topic::kReady),
+         topic_bit(Topic::kSlot) | topic_bit(Topic::kReady)}};
     options.dds = config.dds;
     options.discovery_timeout_s = args.discovery_timeout_s;
     run_role_over_dds(rogue, options);
