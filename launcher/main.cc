@@ -16,6 +16,7 @@
 #include "common/io/config.h"
 #include "launcher/bench_command.h"
 #include "launcher/bench_learn.h"
+#include "launcher/bo_command.h"
 #include "launcher/collect_run.h"
 #include "launcher/sim_run.h"
 #include "launcher/swarm_run.h"
@@ -139,6 +140,17 @@ int main(int argc, char** argv) {
   maddpg_cmd->add_flag("--actor-infer", maddpg_bench.actor_infer,
                        "time batch-1 actor forward passes instead");
 
+  auto* bo_cmd = app.add_subcommand("bo", "Gaussian-process and expected-improvement tools");
+  bo_cmd->require_subcommand(1);
+  std::string bo_data, bo_center;
+  double bo_radius = 0.0;
+  auto* bo_eval_cmd = bo_cmd->add_subcommand("eval", "posterior mean, variance and EI at query points");
+  bo_eval_cmd->add_option("--data", bo_data, "JSON {X, y, noise, length_scale, query}")->required();
+  auto* bo_next_cmd = bo_cmd->add_subcommand("next", "the EI-maximizing point in a disk");
+  bo_next_cmd->add_option("--data", bo_data, "JSON {X, y, noise, length_scale}")->required();
+  bo_next_cmd->add_option("--center", bo_center, "disk centre X,Y (normalized)")->required();
+  bo_next_cmd->add_option("--radius", bo_radius, "disk radius (normalized)")->required();
+
   auto* config_cmd = app.add_subcommand("config", "inspect configuration");
   config_cmd->require_subcommand(1);
   auto* keys_cmd = config_cmd->add_subcommand("keys", "list every config key (markdown table)");
@@ -181,6 +193,10 @@ int main(int argc, char** argv) {
       bench_swarm(load(bench_args), swarm_bench);
     } else if (*maddpg_cmd) {
       bench_maddpg_update(maddpg_bench);
+    } else if (*bo_eval_cmd) {
+      bo_eval(bo_data);
+    } else if (*bo_next_cmd) {
+      bo_next(bo_data, bo_center, bo_radius);
     } else if (*keys_cmd) {
       std::cout << "| key | default | unit | meaning |\n|---|---|---|---|\n";
       for (const auto& k : config_key_docs()) {
@@ -191,6 +207,9 @@ int main(int argc, char** argv) {
       std::cout << to_yaml(load(resolve_args));
     }
   } catch (const ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
