@@ -44,6 +44,21 @@ include_directories(${PROJECT_SOURCE_DIR})
 # Every program in one folder: the launcher finds skyweave-env/-uav/-bs next to itself.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# A role folder: its logic as library skyweave_<name>_role (for sim and tests) and, once the DDS
+# adapter exists, its main.cc as the process `program`.
+function(skyweave_role name program)
+  file(GLOB role_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  list(FILTER role_sources EXCLUDE REGEX "/main\\.cc$")
+  add_library(skyweave_${name}_role STATIC ${role_sources})
+  target_compile_options(skyweave_${name}_role PRIVATE ${SKYWEAVE_WARNINGS})
+  target_link_libraries(skyweave_${name}_role PUBLIC skyweave_transport)
+  if(TARGET skyweave_dds)
+    add_executable(${program} main.cc)
+    target_compile_options(${program} PRIVATE ${SKYWEAVE_WARNINGS})
+    target_link_libraries(${program} PRIVATE skyweave_${name}_role skyweave_app)
+  endif()
+endfunction()
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(common/transport)

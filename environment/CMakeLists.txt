@@ -1,11 +1,1 @@
-file(GLOB role_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER role_sources EXCLUDE REGEX "/main\\.cc$")
-add_library(skyweave_env_role STATIC ${role_sources})
-target_compile_options(skyweave_env_role PRIVATE ${SKYWEAVE_WARNINGS})
-target_link_libraries(skyweave_env_role PUBLIC skyweave_transport)
-
-if(TARGET skyweave_dds)
-  add_executable(skyweave-env main.cc)
-  target_compile_options(skyweave-env PRIVATE ${SKYWEAVE_WARNINGS})
-  target_link_libraries(skyweave-env PRIVATE skyweave_env_role skyweave_app)
-endif()
+skyweave_role(env skyweave-env)
