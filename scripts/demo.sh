@@ -9,5 +9,4 @@ scripts/build.sh release
 out=${SKYWEAVE_OUT:-runs/demo-$(date +%Y%m%d-%H%M%S)}
 build/release/bin/skyweave swarm --config configs/paper.yaml --policy random --episodes 10 \
   --out "$out" "$@"
-echo "run directory: $out"
-echo "summary:       $out/summary.json"
+echo "summary: $out/summary.json"
