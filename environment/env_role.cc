@@ -155,10 +155,16 @@ void EnvRole::step(Port& out) {
   rows.episode(id.episode);
   rows.slot(id.slot);
   for (int i = 1; i <= n; ++i) rows.rows().push_back(slot_row(env_.state(), i, scores, sources[i - 1]));
-  out.publish(rows);
   slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
-
-  if (env_.episode_over()) {
+  if (!env_.episode_over()) {
+    // The next slot first: the rows go to the launcher only, off the slot's critical path (they
+    // still leave in slot order on the one metrics writer).
+    begin_slot(out);
+    out.publish(rows);
+    return;
+  }
+  out.publish(rows);
+  {
     finish_episode(env_.state(), stats_);
     msg::Metrics episode;
     episode.run_id() = run_id_;

@@ -60,18 +60,7 @@ void UavRole::on_observation(const msg::Observation& o, Port& out) {
   last_ = id;
   if (id.slot == 0) policy_->reset();
 
-  const Action a = policy_->act(position);
-  msg::UavAction action;
-  action.run_id() = run_id_;
-  action.episode(id.episode);
-  action.slot(id.slot);
-  action.uav(static_cast<std::uint16_t>(id_));
-  action.ax(a.ax);
-  action.ay(a.ay);
-  action.hop(-1);
-  action.source(msg::ActionSource::SCRIPT);
-  out.publish(action);
-
+  // The status first: the BS's formation, not the env's step, is the longer path of a slot.
   msg::Status status;
   status.run_id() = run_id_;
   status.episode(id.episode);
@@ -87,6 +76,18 @@ void UavRole::on_observation(const msg::Observation& o, Port& out) {
   const double delay = report_delay_ms();
   status.delay_ms(delay);
   out.publish(status, PublishOptions{delay});
+
+  const Action a = policy_->act(position);
+  msg::UavAction action;
+  action.run_id() = run_id_;
+  action.episode(id.episode);
+  action.slot(id.slot);
+  action.uav(static_cast<std::uint16_t>(id_));
+  action.ax(a.ax);
+  action.ay(a.ay);
+  action.hop(-1);
+  action.source(msg::ActionSource::SCRIPT);
+  out.publish(action);
 }
 
 void UavRole::on_formation(const msg::FormationUpdate& f) {
