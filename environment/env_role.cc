@@ -164,20 +164,18 @@ void EnvRole::step(Port& out) {
     return;
   }
   out.publish(rows);
-  {
-    finish_episode(env_.state(), stats_);
-    msg::Metrics episode;
-    episode.run_id() = run_id_;
-    episode.source() = "env";
-    episode.kind(msg::MetricsKind::EPISODE);
-    episode.episode(id.episode);
-    episode.episode_row(episode_row(stats_));
-    out.publish(episode);
-    if (++episode_ == episodes_) return end_run(out);
-    env_.reset();
-    have_formation_ = false;
-    stats_ = begin_episode(episode_, n);
-  }
+  finish_episode(env_.state(), stats_);
+  msg::Metrics episode;
+  episode.run_id() = run_id_;
+  episode.source() = "env";
+  episode.kind(msg::MetricsKind::EPISODE);
+  episode.episode(id.episode);
+  episode.episode_row(episode_row(stats_));
+  out.publish(episode);
+  if (++episode_ == episodes_) return end_run(out);
+  env_.reset();
+  have_formation_ = false;
+  stats_ = begin_episode(episode_, n);
   begin_slot(out);
 }
 
