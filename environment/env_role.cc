@@ -59,6 +59,7 @@ void EnvRole::begin_slot(Port& out) {
   }
   for (auto& a : actions_) a.reset();
   formation_.reset();
+  checked_formation_.reset();
   slot_start_ns_ = out.now();
 }
 
@@ -100,10 +101,11 @@ void EnvRole::on_formation(const msg::FormationUpdate& f, Port& out) {
   }
   if (lockstep && formation_) return rejects_.reject("duplicate");
   std::string why;
-  if (!read_formation(f, config_.scenario.uavs.count, config_.scenario.radio.subchannels, &why)) {
-    return rejects_.reject("bad_formation");
-  }
+  auto checked =
+      read_formation(f, config_.scenario.uavs.count, config_.scenario.radio.subchannels, &why);
+  if (!checked) return rejects_.reject("bad_formation");
   formation_ = f;
+  checked_formation_ = std::move(checked);
   try_step(out);
 }
 
@@ -128,8 +130,7 @@ void EnvRole::step(Port& out) {
   const int n = config_.scenario.uavs.count;
   const SlotId id = current();
   if (formation_) {
-    std::string why;
-    env_.apply_formation(*read_formation(*formation_, n, config_.scenario.radio.subchannels, &why));
+    env_.apply_formation(*checked_formation_);
     last_formation_ = *formation_;
     last_formation_slot_ = {formation_->episode(), formation_->slot()};
     have_formation_ = true;

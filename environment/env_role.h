@@ -51,7 +51,8 @@ class EnvRole final : public Role {
   int episode_ = 0;
   EpisodeStats stats_;
   std::vector<std::optional<msg::UavAction>> actions_;  // this slot's, index i-1
-  std::optional<msg::FormationUpdate> formation_;        // this slot's
+  std::optional<msg::FormationUpdate> formation_;        // this slot's, as it arrived
+  std::optional<Formation> checked_formation_;           // the same, read and checked once
   msg::FormationUpdate last_formation_;                  // realtime fallback and scores
   SlotId last_formation_slot_{};
   bool have_formation_ = false;

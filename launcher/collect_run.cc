@@ -1,6 +1,5 @@
 #include "launcher/collect_run.h"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "common/io/run_directory.h"
@@ -26,27 +25,19 @@ DdsOptions launcher_dds_options(const Config& config, const std::string& run_id,
 void run_collect(const Config& config, const CollectOptions& o) {
   if (o.run_id.empty()) throw std::invalid_argument("collect needs the run's --run-id");
   RunDirectory run(o.out_dir);
-  std::vector<std::string> sources{"env", "bs"};
-  for (int id = 1; id <= config.scenario.uavs.count; ++id) sources.push_back(uav_name(id));
-  Collector collector(config, run, CollectorOptions{"swarm", o.episodes, sources, true});
+  Collector collector(config, run, CollectorOptions{"swarm", o.episodes, true});
   InterruptFlag interrupt;
   DdsOptions dds = launcher_dds_options(config, o.run_id, o.dds_profile, o.discovery_timeout_s);
   dds.watchdog = [&]() -> std::optional<std::string> {
     if (interrupt.requested()) return "interrupted by " + signal_name(interrupt.signal_number());
     return std::nullopt;
   };
-  const auto start = std::chrono::steady_clock::now();
-  auto wall_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   try {
     run_role_over_dds(collector, dds);
   } catch (const std::exception& e) {
-    collector.set_wall_s(wall_s());
     collector.write_summary(true, std::string("collect stopped: ") + e.what());
     throw;
   }
-  collector.set_wall_s(wall_s());
   collector.write_summary();
 }
 

@@ -2,6 +2,7 @@
 
 #include "common/io/csv.h"
 #include "common/protocol/records.h"
+#include "common/transport/topology.h"
 
 namespace skyweave {
 
@@ -15,6 +16,9 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
   episodes_csv_.append(episodes_csv_header(config_.scenario.uavs.count));
   slots_csv_.append(slots_csv_header());
   if (options_.progress) progress_.emplace(options_.episodes);
+  for (const Participant& p : swarm_topology(config_.scenario.uavs.count)) {
+    if (p.name != name()) sources_.push_back(p.name);
+  }
 }
 
 void Collector::on_message(const Message& m, Port&) {
@@ -58,7 +62,7 @@ void Collector::on_final(const msg::Metrics& m) {
     merged.insert(merged.end(), s.values().begin(), s.values().end());
   }
   bool all = true;
-  for (const auto& s : options_.sources) all = all && finals_.count(s);
+  for (const auto& s : sources_) all = all && finals_.count(s);
   if (all) {
     finished_ = true;
     progress_.reset();  // ends the progress line
@@ -67,7 +71,7 @@ void Collector::on_final(const msg::Metrics& m) {
 
 std::string Collector::waiting_for() const {
   std::string missing;
-  for (const auto& s : options_.sources) {
+  for (const auto& s : sources_) {
     if (!finals_.count(s)) missing += (missing.empty() ? "the final metrics of " : ", ") + s;
   }
   return missing;
@@ -80,7 +84,8 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
   summary.uavs = config_.scenario.uavs.count;
   summary.episodes = static_cast<int>(episodes_.size());
   summary.seed = config_.scenario.seed;
-  summary.wall_s = wall_s_;
+  summary.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   summary.slots = slots_;
   summary.slot_latency_us =
       keep_slot_latency ? percentiles(samples_["slot_latency_us"]) : std::nullopt;

@@ -4,6 +4,7 @@
 // `skyweave sim` and over DDS by `skyweave swarm`, so both write the very same bytes.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <optional>
 #include <set>
@@ -21,7 +22,6 @@ namespace skyweave {
 struct CollectorOptions {
   std::string mode;   // sim | swarm
   int episodes = 1;
-  std::vector<std::string> sources;  // processes whose FINAL metrics complete the run
   bool progress = true;
 };
 
@@ -41,8 +41,6 @@ class Collector final : public Role {
   const std::map<std::string, std::map<std::string, std::uint64_t>>& counters() const {
     return counters_;
   }
-  // Wall time of the run as the collector saw it, set by the caller for summary.json.
-  void set_wall_s(double s) { wall_s_ = s; }
   // Called by the runner once every role finished: writes summary.json.
   // `error`: the run failed; the summary covers the episodes it finished.
   void write_summary(bool keep_slot_latency = true,
@@ -65,7 +63,8 @@ class Collector final : public Role {
   std::set<std::string> finals_;
   std::map<std::string, std::map<std::string, std::uint64_t>> counters_;
   std::map<std::string, std::vector<double>> samples_;  // merged over sources
-  double wall_s_ = 0.0;
+  std::vector<std::string> sources_;  // every role of the run: their FINAL metrics complete it
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();  // wall_s
   double rss_mb_max_ = 0.0;
   bool finished_ = false;
 };

@@ -1,6 +1,5 @@
 #include "launcher/sim_run.h"
 
-#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -21,14 +20,12 @@ void run_sim(const Config& config, const SimOptions& options) {
   EnvRole env(config, run_id, options.episodes);
   BsRole bs(config, run_id);
   std::vector<std::unique_ptr<UavRole>> uavs;
-  std::vector<std::string> sources{"env", "bs"};
   for (int id = 1; id <= n; ++id) {
     uavs.push_back(std::make_unique<UavRole>(config, run_id, id, options.policy));
-    sources.push_back(uav_name(id));
   }
 
   RunDirectory run(options.out_dir);
-  Collector collector(config, run, CollectorOptions{"sim", options.episodes, sources, true});
+  Collector collector(config, run, CollectorOptions{"sim", options.episodes, true});
   // The collector first (it writes the headers), the env last (its start publishes slot 0).
   InProcessBus bus;
   bus.add(collector);
@@ -36,18 +33,12 @@ void run_sim(const Config& config, const SimOptions& options) {
   bus.add(bs);
   bus.add(env);
 
-  const auto start = std::chrono::steady_clock::now();
-  auto wall_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   try {
     bus.run();
   } catch (const std::exception& e) {
-    collector.set_wall_s(wall_s());
     collector.write_summary(false, std::string("sim stopped: ") + e.what());
     throw;
   }
-  collector.set_wall_s(wall_s());
   // In lockstep the virtual clock never moves, so a slot "latency" would read 0: leave it null,
   // as in SPEC section 7 for figures only a distributed run can measure.
   collector.write_summary(config.clock.mode == ClockMode::kRealtime);

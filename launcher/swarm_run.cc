@@ -46,9 +46,7 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   const int n = config.scenario.uavs.count;
 
   RunDirectory run(options.out_dir);
-  std::vector<std::string> sources{"env", "bs"};
-  for (int id = 1; id <= n; ++id) sources.push_back(uav_name(id));
-  Collector collector(config, run, CollectorOptions{"swarm", options.episodes, sources, true});
+  Collector collector(config, run, CollectorOptions{"swarm", options.episodes, true});
   const std::string config_path = (run.path() / "config.yaml").string();
   std::filesystem::create_directories(run.path() / "logs");
 
@@ -78,7 +76,6 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   remove_stale_fastdds_shm();
   InterruptFlag interrupt;
   Supervisor supervisor(std::move(children));
-  const auto start = std::chrono::steady_clock::now();
   std::string failure;
   try {
     supervisor.start();
@@ -101,7 +98,6 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   } catch (const std::exception& e) {
     failure = e.what();
   }
-  collector.set_wall_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   supervisor.stop_all();
   remove_stale_fastdds_shm();
   if (!failure.empty()) {

@@ -11,6 +11,9 @@
 
 namespace skyweave::testing {
 
+// configs/paper.yaml of the source tree.
+inline const std::string kPaper = std::string(SKYWEAVE_SOURCE_DIR) + "/configs/paper.yaml";
+
 struct CommandResult {
   int exit_code = -1;
   std::string output;  // stdout and stderr together

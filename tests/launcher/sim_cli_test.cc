@@ -14,7 +14,7 @@ using testing::run_skyweave;
 using testing::scratch;
 namespace fs = std::filesystem;
 
-const std::string kPaper = std::string(SKYWEAVE_SOURCE_DIR) + "/configs/paper.yaml";
+using testing::kPaper;
 
 std::string sim(const fs::path& out, const std::string& extra) {
   return "sim --config " + kPaper + " --episodes 2 --set episode.slots=50 --out " + out.string() +

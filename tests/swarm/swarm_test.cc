@@ -17,7 +17,7 @@ using testing::run_skyweave;
 using testing::scratch;
 namespace fs = std::filesystem;
 
-const std::string kPaper = std::string(SKYWEAVE_SOURCE_DIR) + "/configs/paper.yaml";
+using testing::kPaper;
 
 std::string common_args(int uavs, const std::string& extra) {
   return "--config " + kPaper + " --episodes 2 --seed 11 --uavs " + std::to_string(uavs) +
