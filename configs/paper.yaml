@@ -114,3 +114,25 @@ dds:
   domain: 0
   transport: default
   discovery_server: ""
+
+# Learning (SPEC sections 2 and 5): the algorithm (also --algo) and MADDPG's hyperparameters.
+learn:
+  algo: none
+  actor_lr: 1e-3
+  critic_lr: 1e-4
+  gamma: 0.95
+  tau: 0.01
+  batch: 256
+  replay_capacity: 1e6
+  actor_hidden: [64, 64]
+  critic_hidden: [64, 64]
+  noise_sigma: 0.1
+  epsilon: 0.1
+  sync_every: 10
+  checkpoint_every: 10
+
+# BO action estimator: window of samples, RBF length scale (normalized), noise (Mbit^2).
+bo:
+  window: 20
+  length_scale: 1
+  noise: 1e-2

@@ -40,6 +40,45 @@ struct DdsConfig {
   std::string discovery_server;       // HOST:PORT, empty = simple discovery
 };
 
+// What the UAVs run and what the BS learns (`learn.algo`, or `--algo`; SPEC section 5).
+enum class Algo { kNone, kBo, kLayered, kJoint, kBoMaddpg };
+
+// learn.*: MADDPG's hyperparameters (SPEC section 2) and the training schedule.
+struct LearnConfig {
+  Algo algo = Algo::kNone;
+  double actor_lr = 1e-3;
+  double critic_lr = 1e-4;
+  double gamma = 0.95;
+  double tau = 0.01;
+  int batch = 256;
+  std::int64_t replay_capacity = 1'000'000;
+  std::vector<int> actor_hidden{64, 64};
+  std::vector<int> critic_hidden{64, 64};
+  std::int64_t warmup = 0;  // transitions before the first update; 0 = one batch
+  double noise_sigma = 0.1;
+  double epsilon = 0.1;
+  int sync_every = 10;        // slots between policy broadcasts
+  int checkpoint_every = 10;  // training episodes between checkpoints; 0 = none
+  int eval_every = 0;         // training episodes between evaluations; 0 = none
+  int eval_episodes = 1;      // noise-free episodes per evaluation
+  int threads = 1;            // the BS's update threads (one agent per thread)
+
+  bool learns() const { return algo == Algo::kLayered || algo == Algo::kJoint || algo == Algo::kBoMaddpg; }
+  bool uses_bo() const { return algo == Algo::kBo || algo == Algo::kBoMaddpg; }
+};
+
+// bo.*: the BO action estimator (SPEC section 5).
+struct BoConfig {
+  int window = 20;
+  double length_scale = 1.0;  // normalized units
+  double noise = 1e-2;        // observation noise variance, Mbit^2
+  std::string optimizer = "bobyqa";
+  int max_evaluations = 50;  // per start
+  int random_starts = 2;
+  double xtol = 1e-7;
+  double xi = 0.0;
+};
+
 struct Config {
   Scenario scenario;
   // policy.waypoints: one list of points per UAV (UAV i uses list i-1; a UAV without a list
@@ -48,7 +87,12 @@ struct Config {
   ClockConfig clock;
   LatencyConfig latency;
   DdsConfig dds;
+  LearnConfig learn;
+  BoConfig bo;
 };
+
+// "none", "bo", "layered", "joint", "bo_maddpg".
+const char* algo_name(Algo algo);
 
 // Loads FILE, applies the overrides in order ("KEY=VALUE", VALUE parsed as YAML, e.g.
 // `uavs.count=5`, `bs.position=[0,0]`), validates everything and resolves the scene (random GU

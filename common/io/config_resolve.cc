@@ -132,10 +132,30 @@ std::vector<std::vector<Vec2>> resolve_waypoints(const ConfigDraft& d) {
   return waypoints;
 }
 
+// Joint-MADDPG's actor picks the hops (formation.strategy learned); no other algorithm has hops to
+// give. `--algo joint` alone switches the strategy; an explicit other strategy is an error.
+void resolve_learned_formation(ConfigDraft& d) {
+  std::string& strategy = d.config.scenario.formation.strategy;
+  const bool joint = d.config.learn.algo == Algo::kJoint;
+  const Origin& origin = d.origins.at("formation.strategy");
+  if (joint && strategy != "learned") {
+    if (d.given("formation.strategy")) {
+      config_fail(origin, "formation.strategy", strategy + " does not go with learn.algo joint",
+                  "learned");
+    }
+    strategy = "learned";
+  }
+  if (!joint && strategy == "learned") {
+    config_fail(origin, "formation.strategy", "learned needs learn.algo joint",
+                "eda_nf, non_coop, buffer, dynamic_nf");
+  }
+}
+
 }  // namespace
 
 Config resolve_config(ConfigDraft draft) {
   check_area(draft);
+  resolve_learned_formation(draft);
   check_inside(draft.config.scenario.area, draft.bs_position);
   std::vector<Vec2> start = resolve_uav_start(draft);
   std::vector<GroundUser> gus = resolve_gus(draft);

@@ -2,19 +2,14 @@
 
 #include <algorithm>
 #include <string>
-#include <type_traits>
 #include <utility>
+
+#include "common/io/config_schema_fields.h"
 
 namespace skyweave {
 namespace {
 
-// A field of Config by its path; the generic lambda serves both the reader (Config&) and the
-// writer (const Config&), so each entry names its field once.
-#define SKYWEAVE_FIELD(path) \
-  [](auto& c) -> auto& { return c.path; }
-
-YAML::Node text_node(const std::string& text) { return YAML::Node(text); }
-YAML::Node number_node(double v) { return text_node(format_number(v)); }
+using namespace schema_fields;
 
 YAML::Node point_node(Vec2 p) {
   YAML::Node node(YAML::NodeType::Sequence);
@@ -39,81 +34,6 @@ std::vector<LocatedPoint> read_points(const ConfigValue& v, const std::string& a
     points.push_back({read_point(element, "[x, y] in m"), element.key, element.origin});
   }
   return points;
-}
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
-  return out;
-}
-
-template <class Access>
-SchemaEntry number(std::string key, Access access, std::string def, std::string unit, Range range,
-                   std::string description) {
-  return {std::move(key),
-          "number",
-          std::move(def),
-          std::move(unit),
-          range.describe(),
-          std::move(description),
-          [access, range](const ConfigValue& v, ConfigDraft& d) {
-            access(d.config) = read_number(v, range);
-          },
-          [access](const Config& c) { return number_node(access(c)); }};
-}
-
-// An integer-valued key stored in an int or int64 field; the range keeps the value in the type.
-template <class Access>
-SchemaEntry integer(std::string key, Access access, std::string def, std::string unit, Range range,
-                    std::string description) {
-  return {std::move(key),
-          "integer",
-          std::move(def),
-          std::move(unit),
-          range.describe(),
-          std::move(description),
-          [access, range](const ConfigValue& v, ConfigDraft& d) {
-            using Field = std::remove_reference_t<decltype(access(d.config))>;
-            access(d.config) = static_cast<Field>(read_integer(v, range));
-          },
-          [access](const Config& c) { return text_node(std::to_string(access(c))); }};
-}
-
-// A name out of a fixed list, mapped to a value of the field's type.
-template <class T, class Access>
-SchemaEntry choice(std::string key, Access access, std::string def,
-                   std::vector<std::pair<std::string, T>> options, std::string description) {
-  std::vector<std::string> option_names;
-  for (const auto& option : options) option_names.push_back(option.first);
-  const std::string allowed = join(option_names);
-  return {std::move(key),
-          "string",
-          std::move(def),
-          "",
-          allowed,
-          std::move(description),
-          [access, options, allowed](const ConfigValue& v, ConfigDraft& d) {
-            const std::string name = read_string(v, allowed);
-            for (const auto& [option_name, value] : options) {
-              if (option_name == name) {
-                access(d.config) = value;
-                return;
-              }
-            }
-            config_fail(v.origin, v.key, name + " is not an allowed value", allowed);
-          },
-          [access, options](const Config& c) {
-            for (const auto& [name, value] : options) {
-              if (value == access(c)) return text_node(name);
-            }
-            return YAML::Node(YAML::NodeType::Undefined);
-          }};
-}
-
-std::vector<std::pair<std::string, std::string>> names(const std::vector<std::string>& list) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& name : list) out.emplace_back(name, name);
-  return out;
 }
 
 // `uavs.start`: a named rule or an explicit list; which one is known only after uavs.count.
@@ -201,7 +121,7 @@ std::vector<SchemaEntry> build_schema() {
               non_negative = Range::non_negative();
   const std::string inside = "[x, y] inside the area";
   const Range gu_count_range = Range::closed(1, kMaxGroundUsers);
-  return {
+  std::vector<SchemaEntry> schema = {
       {"seed", "integer", "1", "", "an integer in [0, 18446744073709551615]",
        "scenario seed: GU layout and random UAV starts",
        [](const ConfigValue& v, ConfigDraft& d) { d.config.scenario.seed = read_unsigned(v); },
@@ -316,8 +236,8 @@ std::vector<SchemaEntry> build_schema() {
       integer("episode.slots", SKYWEAVE_FIELD(scenario.episode_slots), "200", "slots",
               Range::closed(1, 1e6), "episode length T"),
       choice("formation.strategy", SKYWEAVE_FIELD(scenario.formation.strategy), "eda_nf",
-             names({"eda_nf", "non_coop", "buffer", "dynamic_nf"}),
-             "network formation strategy (SPEC section 4)"),
+             names({"eda_nf", "non_coop", "buffer", "dynamic_nf", "learned"}),
+             "network formation strategy (SPEC section 4); learned = the hops of Joint-MADDPG's actions"),
       number("formation.b_o", SKYWEAVE_FIELD(scenario.formation.b_o), "5", "s", non_negative,
              "load-balance threshold b_o of eq. (12)"),
       number("formation.d_k", SKYWEAVE_FIELD(scenario.formation.d_k), "500", "m", positive,
@@ -357,9 +277,9 @@ std::vector<SchemaEntry> build_schema() {
        "Fast DDS discovery server; empty = simple discovery", read_discovery_server,
        [](const Config& c) { return text_node(c.dds.discovery_server); }},
   };
+  for (SchemaEntry& entry : learn_schema()) schema.push_back(std::move(entry));
+  return schema;
 }
-
-#undef SKYWEAVE_FIELD
 
 }  // namespace
 
@@ -369,7 +289,7 @@ const std::vector<SchemaEntry>& config_schema() {
 }
 
 const std::vector<std::string>& config_reserved_sections() {
-  static const std::vector<std::string> sections = {"learn", "bo"};
+  static const std::vector<std::string> sections;
   return sections;
 }
 

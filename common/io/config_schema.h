@@ -60,9 +60,11 @@ struct SchemaEntry {
 };
 
 const std::vector<SchemaEntry>& config_schema();
+// The learn.* and bo.* entries (config_schema_learn.cc), part of config_schema().
+std::vector<SchemaEntry> learn_schema();
 
-// Sections that hold no keys yet (`learn`, `bo`): known, so `learn: {}` is accepted, while any
-// key under them is unknown until it has an entry.
+// Sections that hold no keys yet (none today): known, so `NAME: {}` is accepted, while any key
+// under them is unknown until it has an entry.
 const std::vector<std::string>& config_reserved_sections();
 
 // nullptr when `key` is not a key of the schema.

@@ -144,12 +144,34 @@ TEST(Config, UnknownTopLevelKeyListsSections) {
             "dds, learn, bo)");
 }
 
-TEST(Config, LearnAndBoSectionsHaveNoKeysYet) {
+TEST(Config, LearnAndBoKeys) {
   EXPECT_EQ(error_of("learn: {}\nbo:\n"), "");
-  EXPECT_EQ(error_of("learn:\n  batch: 256\n"),
-            "config error: s.yaml:2: learn.batch: unknown key (allowed: no keys yet)");
-  EXPECT_EQ(error_of("bo:\n  kernel: rbf\n"),
-            "config error: s.yaml:2: bo.kernel: unknown key (allowed: no keys yet)");
+  const Config c = parse_config(
+      "learn:\n  batch: 64\n  actor_hidden: [32, 16]\n  algo: bo_maddpg\nbo:\n  window: 7\n", "s.yaml");
+  EXPECT_EQ(c.learn.batch, 64);
+  EXPECT_EQ(c.learn.actor_hidden, (std::vector<int>{32, 16}));
+  EXPECT_EQ(c.learn.critic_hidden, (std::vector<int>{64, 64}));
+  EXPECT_EQ(c.learn.algo, Algo::kBoMaddpg);
+  EXPECT_EQ(c.bo.window, 7);
+  EXPECT_EQ(error_of("learn:\n  batch: 0\n"),
+            "config error: s.yaml:2: learn.batch: 0 is out of range (allowed: [1, 65536])");
+  EXPECT_EQ(error_of("learn:\n  actor_hidden: [64, 0]\n"),
+            "config error: s.yaml:2: learn.actor_hidden[1]: 0 is out of range (allowed: [1, 4096])");
+  EXPECT_EQ(error_of("bo:\n  kernel: rbf\n").substr(0, 44),
+            "config error: s.yaml:2: bo.kernel: unknown k");
+  EXPECT_EQ(error_of("learn:\n  algo: dqn\n"),
+            "config error: s.yaml:2: learn.algo: dqn is not an allowed value (allowed: none, bo, "
+            "layered, joint, bo_maddpg)");
+}
+
+TEST(Config, JointMaddpgTakesTheLearnedFormation) {
+  EXPECT_EQ(parse_config("learn:\n  algo: joint\n", "s.yaml").scenario.formation.strategy, "learned");
+  EXPECT_EQ(error_of("learn:\n  algo: joint\nformation:\n  strategy: eda_nf\n"),
+            "config error: s.yaml:4: formation.strategy: eda_nf does not go with learn.algo joint "
+            "(allowed: learned)");
+  EXPECT_EQ(error_of("formation:\n  strategy: learned\n"),
+            "config error: s.yaml:2: formation.strategy: learned needs learn.algo joint (allowed: "
+            "eda_nf, non_coop, buffer, dynamic_nf)");
 }
 
 TEST(Config, DuplicateKeyNamesBothLines) {
@@ -196,9 +218,9 @@ TEST(Config, IntegerKeyRejectsFractionButAcceptsExponent) {
 }
 
 TEST(Config, UnknownStrategyListsAllowedValues) {
-  EXPECT_EQ(error_of("formation:\n  strategy: learned\n"),
-            "config error: s.yaml:2: formation.strategy: learned is not an allowed value (allowed: "
-            "eda_nf, non_coop, buffer, dynamic_nf)");
+  EXPECT_EQ(error_of("formation:\n  strategy: greedy\n"),
+            "config error: s.yaml:2: formation.strategy: greedy is not an allowed value (allowed: "
+            "eda_nf, non_coop, buffer, dynamic_nf, learned)");
 }
 
 TEST(Config, DiscoveryServerMustBeHostPort) {
@@ -349,8 +371,8 @@ TEST(Config, SetUnknownKeyIsAnError) {
   EXPECT_EQ(error_of("{}", {"uavs.cont=3"}),
             "config error: --set:1: uavs.cont: unknown key (allowed: count, start, altitude_m, "
             "v_max_mps, buffer_bits, battery_j, tx_power_dbm)");
-  EXPECT_EQ(error_of("{}", {"learn.batch=3"}),
-            "config error: --set:1: learn.batch: unknown key (allowed: no keys yet)");
+  EXPECT_EQ(error_of("{}", {"learn.batches=3"}).substr(0, 52),
+            "config error: --set:1: learn.batches: unknown key (a");
   EXPECT_NE(error_of("{}", {"uavs=3"}).find("config error: --set:1: uavs: is a section, not a key"),
             std::string::npos);
 }
@@ -512,7 +534,32 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "latency.jitter_ms",
                                          "dds.domain",
                                          "dds.transport",
-                                         "dds.discovery_server"};
+                                         "dds.discovery_server",
+                                         "learn.algo",
+                                         "learn.actor_lr",
+                                         "learn.critic_lr",
+                                         "learn.gamma",
+                                         "learn.tau",
+                                         "learn.batch",
+                                         "learn.replay_capacity",
+                                         "learn.actor_hidden",
+                                         "learn.critic_hidden",
+                                         "learn.warmup",
+                                         "learn.noise_sigma",
+                                         "learn.epsilon",
+                                         "learn.sync_every",
+                                         "learn.checkpoint_every",
+                                         "learn.eval_every",
+                                         "learn.eval_episodes",
+                                         "learn.threads",
+                                         "bo.window",
+                                         "bo.length_scale",
+                                         "bo.noise",
+                                         "bo.optimizer",
+                                         "bo.max_evaluations",
+                                         "bo.random_starts",
+                                         "bo.xtol",
+                                         "bo.xi"};
   const auto& docs = config_key_docs();
   std::set<std::string> documented;
   for (const auto& doc : docs) {
