@@ -6,14 +6,55 @@
 
 namespace skyweave {
 
-BsRole::BsRole(const Config& config, std::string run_id)
+BsRole::BsRole(const Config& config, std::string run_id, int episodes, CheckpointSink sink,
+               std::span<const std::uint8_t> resume)
     : config_(config), run_id_(std::move(run_id)), formation_(config.scenario),
-      view_(config.scenario.uavs.count) {}
+      view_(config.scenario.uavs.count), episodes_(episodes), sink_(std::move(sink)) {
+  if (config.learn.learns()) {
+    trainer_.emplace(config, episodes);
+    if (!resume.empty()) trainer_->restore(resume, "resume checkpoint");
+  }
+}
+
+void BsRole::start(Port& out) {
+  if (trainer_) publish_policies(out);
+}
+
+void BsRole::publish_policies(Port& out) {
+  for (int i = 1; i <= config_.scenario.uavs.count; ++i) out.publish(trainer_->policy(i, run_id_));
+}
 
 void BsRole::on_message(const Message& m, Port& out) {
   if (finished_) return;
   if (const auto* s = std::get_if<msg::SlotStart>(&m)) return on_slot(*s, out);
   if (const auto* s = std::get_if<msg::Status>(&m)) return on_status(*s, out);
+  if (const auto* e = std::get_if<msg::Experience>(&m)) return on_experience(*e, out);
+}
+
+void BsRole::on_experience(const msg::Experience& e, Port& out) {
+  if (e.run_id() != run_id_) return rejects_.reject("wrong_run");
+  if (auto why = trainer_->accept(e)) return rejects_.reject(*why);
+  while (trainer_->ready()) {
+    const Trainer::Step step = trainer_->step();
+    if (step.sync) publish_policies(out);
+    const int every = config_.learn.checkpoint_every;
+    if (step.episode_end && sink_ && every > 0 && trainer_->train_episodes() % every == 0) {
+      sink_(trainer_->checkpoint(), trainer_->train_episodes());
+    }
+  }
+  maybe_finish(out);
+}
+
+void BsRole::maybe_finish(Port& out) {
+  if (!run_ended_ || (trainer_ && trainer_->train_episodes() < episodes_)) return;
+  if (trainer_ && sink_) sink_(trainer_->checkpoint(), trainer_->train_episodes());
+  msg::Metrics final = final_metrics(run_id_, "bs", rejects_);
+  add_counter(final, "formations_on_stale_reports", stale_formations_);
+  if (trainer_) add_counter(final, "maddpg_updates", trainer_->updates());
+  add_sample(final, "report_age_ms", report_age_ms_);
+  add_sample(final, "report_age_slots", report_age_slots_);
+  out.publish(final);
+  finished_ = true;
 }
 
 SlotId BsRole::next_to_decide() const {
@@ -24,13 +65,8 @@ SlotId BsRole::next_to_decide() const {
 void BsRole::on_slot(const msg::SlotStart& s, Port& out) {
   if (s.run_id() != run_id_) return rejects_.reject("wrong_run");
   if (s.run_end()) {
-    msg::Metrics final = final_metrics(run_id_, "bs", rejects_);
-    add_counter(final, "formations_on_stale_reports", stale_formations_);
-    add_sample(final, "report_age_ms", report_age_ms_);
-    add_sample(final, "report_age_slots", report_age_slots_);
-    out.publish(final);
-    finished_ = true;
-    return;
+    run_ended_ = true;
+    return maybe_finish(out);
   }
   if (config_.clock.mode != ClockMode::kRealtime) return;
   const SlotId id{s.episode(), s.slot()};
@@ -115,6 +151,11 @@ void BsRole::decide(SlotId id, Port& out) {
 }
 
 std::string BsRole::waiting_for() const {
+  if (run_ended_ && trainer_) {
+    const SlotId next = trainer_->next();
+    return "the experience reports of episode " + std::to_string(next.episode) + " slot " +
+           std::to_string(next.slot);
+  }
   std::string missing;
   const SlotId next = next_to_decide();
   for (std::size_t i = 0; i < view_.size(); ++i) {

@@ -4,13 +4,23 @@
 // report of the slot is in, or at half the slot (`clock.slot_ms` / 2 after the slot start) on its
 // latest view (a missing report = the BS's last view of that UAV); formations on reports older
 // than the slot are counted, and the age of every report it formed on is measured (ms, slots).
+//
+// Learning runs: the BS also trains (trainer.h) on the UAVs' experience reports, publishes every
+// UAV's policy at start (the initial weights, or the resumed ones) and at each sync point, and
+// hands a checkpoint payload to its sink every `learn.checkpoint_every` training episodes and at
+// the end. It finishes once the run has ended AND every training transition is trained on (the
+// last reports may arrive after the env's end of run).
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "bs_agent/formation_service.h"
+#include "bs_agent/trainer.h"
 #include "common/io/config.h"
 #include "common/protocol/gate.h"
 #include "common/transport/port.h"
@@ -19,13 +29,19 @@ namespace skyweave {
 
 class BsRole final : public Role {
  public:
-  BsRole(const Config& config, std::string run_id);
+  // Where checkpoints go (the process writes the file); `train_episodes` done at that point.
+  using CheckpointSink = std::function<void(std::span<const std::uint8_t> payload, int train_episodes)>;
+
+  // `episodes`: the run's training episodes. `resume`: a checkpoint payload to continue from.
+  BsRole(const Config& config, std::string run_id, int episodes = 1, CheckpointSink sink = {},
+         std::span<const std::uint8_t> resume = {});
 
   std::string name() const override { return "bs"; }
   TopicSet subscriptions() const override {
-    return topic_bit(Topic::kSlot) | topic_bit(Topic::kStatus);
+    return topic_bit(Topic::kSlot) | topic_bit(Topic::kStatus) |
+           (trainer_ ? topic_bit(Topic::kExperience) : 0);
   }
-  void start(Port&) override {}
+  void start(Port& out) override;
   void on_message(const Message& m, Port& out) override;
   std::optional<TimeNs> next_deadline() const override;
   void on_deadline(TimeNs now, Port& out) override;
@@ -41,6 +57,9 @@ class BsRole final : public Role {
   };
   void on_slot(const msg::SlotStart& s, Port& out);
   void on_status(const msg::Status& s, Port& out);
+  void on_experience(const msg::Experience& e, Port& out);
+  void publish_policies(Port& out);
+  void maybe_finish(Port& out);
   bool all_reports_of(SlotId id) const;
   void decide(SlotId id, Port& out);
   SlotId next_to_decide() const;
@@ -56,6 +75,10 @@ class BsRole final : public Role {
   std::vector<double> report_age_slots_;
   std::uint64_t stale_formations_ = 0;
   RejectCounter rejects_;
+  std::optional<Trainer> trainer_;
+  int episodes_;
+  CheckpointSink sink_;
+  bool run_ended_ = false;
   bool finished_ = false;
 };
 

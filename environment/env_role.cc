@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/model/observation.h"
 #include "common/protocol/formation_msg.h"
 #include "common/protocol/metrics.h"
 #include "common/protocol/records.h"
@@ -9,19 +10,27 @@
 
 namespace skyweave {
 
-EnvRole::EnvRole(const Config& config, std::string run_id, int episodes)
+EnvRole::EnvRole(const Config& config, std::string run_id, int episodes, int first_episode)
     : config_(config),
       run_id_(std::move(run_id)),
-      episodes_(episodes),
+      schedule_(episodes, config.learn),
+      first_episode_(first_episode),
       env_(config.scenario),
       actions_(config.scenario.uavs.count) {}
 
 void EnvRole::start(Port& out) {
   run_start_ns_ = out.now();
-  episode_ = 0;
-  env_.reset();
-  stats_ = begin_episode(0, config_.scenario.uavs.count);
+  episode_ = first_episode_;
+  if (episode_ >= schedule_.total()) return end_run(out);
+  start_episode();
   begin_slot(out);
+}
+
+void EnvRole::start_episode() {
+  env_.reset();
+  have_formation_ = false;
+  plan_ = schedule_.at(episode_);
+  stats_ = begin_episode(plan_.train_episode, config_.scenario.uavs.count);
 }
 
 void EnvRole::begin_slot(Port& out) {
@@ -36,14 +45,25 @@ void EnvRole::begin_slot(Port& out) {
   start.sent_ns(static_cast<std::uint64_t>(out.now()));
   out.publish(start);
 
+  publish_observations(false, out);
+  for (auto& a : actions_) a.reset();
+  formation_.reset();
+  checked_formation_.reset();
+  slot_start_ns_ = out.now();
+}
+
+void EnvRole::publish_observations(bool done, Port& out) {
+  const SlotId id = current();
   const WorldState& w = env_.state();
   const std::vector<UavStatus> status = env_.status_reports();
+  const bool features = config_.learn.learns();
   for (std::size_t i = 0; i < status.size(); ++i) {
+    const int uav = static_cast<int>(i) + 1;
     msg::Observation o;
     o.run_id() = run_id_;
     o.episode(id.episode);
     o.slot(id.slot);
-    o.uav(static_cast<std::uint16_t>(i + 1));
+    o.uav(static_cast<std::uint16_t>(uav));
     o.x(status[i].position.x);
     o.y(status[i].position.y);
     o.buffer_bits(status[i].buffer_bits);
@@ -53,14 +73,11 @@ void EnvRole::begin_slot(Port& out) {
     o.sensed_bits(w.last[i].sensed_bits);
     o.alive(status[i].alive);
     o.reward(w.last[i].reward);
-    o.done(false);
-    o.next_hop(static_cast<std::uint16_t>(w.formation.next_hop(static_cast<int>(i) + 1)));
+    o.done(done);
+    o.next_hop(static_cast<std::uint16_t>(w.formation.next_hop(uav)));
+    if (features) o.features() = observation_features(config_.scenario, w, uav);
     out.publish(o);
   }
-  for (auto& a : actions_) a.reset();
-  formation_.reset();
-  checked_formation_.reset();
-  slot_start_ns_ = out.now();
 }
 
 void EnvRole::on_message(const Message& m, Port& out) {
@@ -153,30 +170,32 @@ void EnvRole::step(Port& out) {
   rows.run_id() = run_id_;
   rows.source() = "env";
   rows.kind(msg::MetricsKind::SLOT);
-  rows.episode(id.episode);
+  rows.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
   rows.slot(id.slot);
   for (int i = 1; i <= n; ++i) rows.rows().push_back(slot_row(env_.state(), i, scores, sources[i - 1]));
   slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
+  // Evaluation episodes stay out of slots.csv, whose episodes are episodes.csv's.
+  const bool rows_wanted = !plan_.eval;
   if (!env_.episode_over()) {
     // The next slot first: the rows go to the launcher only, off the slot's critical path (they
     // still leave in slot order on the one metrics writer).
     begin_slot(out);
-    out.publish(rows);
+    if (rows_wanted) out.publish(rows);
     return;
   }
-  out.publish(rows);
+  if (rows_wanted) out.publish(rows);
+  // The terminal observation completes the UAVs' last transitions of a training episode.
+  if (config_.learn.learns() && !plan_.eval) publish_observations(true, out);
   finish_episode(env_.state(), stats_);
   msg::Metrics episode;
   episode.run_id() = run_id_;
   episode.source() = "env";
-  episode.kind(msg::MetricsKind::EPISODE);
-  episode.episode(id.episode);
+  episode.kind(plan_.eval ? msg::MetricsKind::EVAL_EPISODE : msg::MetricsKind::EPISODE);
+  episode.episode(static_cast<std::uint32_t>(plan_.train_episode));
   episode.episode_row(episode_row(stats_));
   out.publish(episode);
-  if (++episode_ == episodes_) return end_run(out);
-  env_.reset();
-  have_formation_ = false;
-  stats_ = begin_episode(episode_, n);
+  if (++episode_ == schedule_.total()) return end_run(out);
+  start_episode();
   begin_slot(out);
 }
 

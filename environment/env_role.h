@@ -13,14 +13,20 @@
 #include "common/io/config.h"
 #include "common/model/episode_stats.h"
 #include "common/protocol/gate.h"
+#include "common/protocol/learning.h"
 #include "common/transport/port.h"
 #include "environment/environment.h"
 
 namespace skyweave {
 
+// Learning runs (learn.algo): every observation carries the features o_i; a training episode ends
+// with a terminal observation (slot = the number of slots stepped, done = true) that completes the
+// UAVs' last transitions; evaluation episodes (EpisodeSchedule) send no slot rows and end with an
+// EVAL_EPISODE row instead of an EPISODE row.
 class EnvRole final : public Role {
  public:
-  EnvRole(const Config& config, std::string run_id, int episodes);
+  // `episodes` training episodes; `first_episode`: the wire episode to start at (a resumed run).
+  EnvRole(const Config& config, std::string run_id, int episodes, int first_episode = 0);
 
   std::string name() const override { return "env"; }
   TopicSet subscriptions() const override {
@@ -42,13 +48,17 @@ class EnvRole final : public Role {
   void try_step(Port& out);
   void step(Port& out);
   void end_run(Port& out);
+  void publish_observations(bool done, Port& out);
+  void start_episode();
   SlotId current() const { return {static_cast<std::uint32_t>(episode_), static_cast<std::uint32_t>(env_.state().slot)}; }
 
   const Config& config_;
   std::string run_id_;
-  int episodes_;
+  EpisodeSchedule schedule_;
+  int first_episode_;
   Environment env_;
-  int episode_ = 0;
+  int episode_ = 0;  // on the wire: training and evaluation episodes alike
+  EpisodePlan plan_;
   EpisodeStats stats_;
   std::vector<std::optional<msg::UavAction>> actions_;  // this slot's, index i-1
   std::optional<msg::FormationUpdate> formation_;        // this slot's, as it arrived

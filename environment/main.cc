@@ -7,9 +7,12 @@ int main(int argc, char** argv) {
   CLI::App app{"skyweave environment: steps the Fly-Sense-Offload slots of a swarm run", "skyweave-env"};
   RoleProcessArgs args;
   add_role_process_options(app, args);
-  int episodes = 1;
-  app.add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
+  int episodes = 1, start_episode = 0;
+  app.add_option("--episodes", episodes, "training episodes (evaluations come on top)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--start-episode", start_episode, "wire episode to start at (a resumed run)")
+      ->check(CLI::NonNegativeNumber);
   return run_role_process(argc, argv, app, args, [&](const Config& c) {
-    return std::make_unique<EnvRole>(c, args.run_id, episodes);
+    return std::make_unique<EnvRole>(c, args.run_id, episodes, start_episode);
   });
 }

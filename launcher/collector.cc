@@ -15,6 +15,10 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
   run_.write_file("config.yaml", to_yaml(config_));
   episodes_csv_.append(episodes_csv_header(config_.scenario.uavs.count));
   slots_csv_.append(slots_csv_header());
+  if (config_.learn.eval_every > 0) {
+    eval_csv_.emplace(run.path() / "eval.csv");
+    eval_csv_->append(eval_csv_header());
+  }
   if (options_.progress) progress_.emplace(options_.episodes);
   for (const Participant& p : swarm_topology(config_.scenario.uavs.count)) {
     if (p.name != name()) sources_.push_back(p.name);
@@ -28,6 +32,7 @@ void Collector::on_message(const Message& m, Port&) {
     case msg::MetricsKind::SLOT: return on_slot_rows(*metrics);
     case msg::MetricsKind::EPISODE: return on_episode(*metrics);
     case msg::MetricsKind::FINAL: return on_final(*metrics);
+    case msg::MetricsKind::EVAL_EPISODE: return on_eval_episode(*metrics);
   }
 }
 
@@ -49,6 +54,16 @@ void Collector::on_episode(const msg::Metrics& m) {
   episodes_csv_.append(row);
   episodes_.push_back(e);
   if (progress_) progress_->episode_done(static_cast<int>(episodes_.size()), slots_, e.reward_total());
+}
+
+void Collector::on_eval_episode(const msg::Metrics& m) {
+  if (!eval_csv_) return;
+  eval_batch_.push_back(episode_stats(static_cast<int>(m.episode()), m.episode_row()));
+  if (static_cast<int>(eval_batch_.size()) < config_.learn.eval_episodes) return;
+  std::string row;
+  append_eval_row(static_cast<int>(m.episode()), eval_batch_, row);
+  eval_csv_->append(row);
+  eval_batch_.clear();
 }
 
 void Collector::on_final(const msg::Metrics& m) {

@@ -49,6 +49,7 @@ class Collector final : public Role {
  private:
   void on_slot_rows(const msg::Metrics& m);
   void on_episode(const msg::Metrics& m);
+  void on_eval_episode(const msg::Metrics& m);
   void on_final(const msg::Metrics& m);
 
   const Config& config_;
@@ -56,6 +57,8 @@ class Collector final : public Role {
   CollectorOptions options_;
   RunDirectory::AppendFile episodes_csv_;
   RunDirectory::AppendFile slots_csv_;
+  std::optional<RunDirectory::AppendFile> eval_csv_;  // runs with evaluations only
+  std::vector<EpisodeStats> eval_batch_;              // the evaluation in progress
   std::string rows_;  // this episode's slots.csv rows
   std::vector<EpisodeStats> episodes_;
   long long slots_ = 0;

@@ -34,6 +34,9 @@ struct RunArgs {
   std::optional<int> uavs;
   int episodes = 1;
   std::string out;
+  std::optional<std::string> algo;          // learn.algo
+  std::optional<int> eval_every;            // learn.eval_every
+  std::optional<int> eval_episodes;         // learn.eval_episodes
 };
 
 void add_run_options(CLI::App& cmd, RunArgs& a) {
@@ -43,12 +46,21 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--uavs", a.uavs, "number of UAVs (overrides `uavs.count`)");
   cmd.add_option("--episodes", a.episodes, "episodes to run")->check(CLI::PositiveNumber);
   cmd.add_option("--out", a.out, "run directory to write (default: runs/<command>-<time>)");
+  cmd.add_option("--algo", a.algo, "none, bo, layered, joint or bo_maddpg (overrides learn.algo)");
+  cmd.add_option("--eval-every", a.eval_every,
+                 "evaluate after every K training episodes (overrides learn.eval_every)");
+  cmd.add_option("--eval-episodes", a.eval_episodes,
+                 "noise-free episodes per evaluation (overrides learn.eval_episodes)");
 }
 
 Config load(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed) sets.push_back("seed=" + std::to_string(*a.seed));
   if (a.uavs) sets.push_back("uavs.count=" + std::to_string(*a.uavs));
+  // Options are overrides of their config keys, so config.yaml records them.
+  if (a.algo) sets.push_back("learn.algo=" + *a.algo);
+  if (a.eval_every) sets.push_back("learn.eval_every=" + std::to_string(*a.eval_every));
+  if (a.eval_episodes) sets.push_back("learn.eval_episodes=" + std::to_string(*a.eval_episodes));
   if (a.config_path.empty()) return parse_config("{}", "<defaults>", sets);
   return load_config(a.config_path, sets);
 }

@@ -8,6 +8,7 @@
 #include "common/transport/inprocess/bus.h"
 #include "common/transport/topology.h"
 #include "environment/env_role.h"
+#include "bs_agent/checkpoint_files.h"
 #include "launcher/collector.h"
 #include "uav_agent/uav_role.h"
 
@@ -17,14 +18,16 @@ void run_sim(const Config& config, const SimOptions& options) {
   const int n = config.scenario.uavs.count;
   const std::string run_id = "sim";
   // Roles first: a bad option fails before the run directory exists.
-  EnvRole env(config, run_id, options.episodes);
-  BsRole bs(config, run_id);
+  EnvRole env(config, run_id, options.episodes, options.start.episode);
   std::vector<std::unique_ptr<UavRole>> uavs;
   for (int id = 1; id <= n; ++id) {
-    uavs.push_back(std::make_unique<UavRole>(config, run_id, id, options.policy));
+    uavs.push_back(
+        std::make_unique<UavRole>(config, run_id, id, options.policy, options.episodes, options.start));
   }
-
   RunDirectory run(options.out_dir);
+  BsRole bs(config, run_id, options.episodes, checkpoint_sink(run.path() / "checkpoints"),
+            options.resume);
+
   Collector collector(config, run, CollectorOptions{"sim", options.episodes, true});
   // The collector first (it writes the headers), the env last (its start publishes slot 0).
   InProcessBus bus;

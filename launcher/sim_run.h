@@ -4,14 +4,21 @@
 
 #include <string>
 
+#include <cstdint>
+#include <vector>
+
 #include "common/io/config.h"
+#include "common/protocol/learning.h"
 
 namespace skyweave {
 
 struct SimOptions {
   std::string policy = "hover";  // hover | random | waypoints
-  int episodes = 1;
+  int episodes = 1;              // training episodes (evaluations come on top, learn.eval_every)
   std::string out_dir;
+  // A resumed run: the BS's checkpoint payload (empty: a fresh run) and where it starts.
+  std::vector<std::uint8_t> resume;
+  StartPoint start;
 };
 
 // Runs the episodes and writes the run directory. Throws std::runtime_error on I/O failure and

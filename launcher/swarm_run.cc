@@ -63,12 +63,22 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
     for (char& ch : log) ch = ch == ' ' ? '-' : ch;
     return ChildSpec{name, argv, {}, (run.path() / "logs" / (log + ".log")).string()};
   };
+  const std::string episodes = std::to_string(options.episodes);
+  const std::string start_episode = std::to_string(options.start.episode);
   std::vector<ChildSpec> children;
-  children.push_back(child("env", "skyweave-env", {"--episodes", std::to_string(options.episodes)}));
-  children.push_back(child("bs", "skyweave-bs", {}));
+  children.push_back(child("env", "skyweave-env",
+                           {"--episodes", episodes, "--start-episode", start_episode}));
+  std::vector<std::string> bs_args{"--episodes", episodes};
+  if (config.learn.learns()) {
+    bs_args.insert(bs_args.end(), {"--checkpoint-dir", (run.path() / "checkpoints").string()});
+    if (!options.resume_file.empty()) bs_args.insert(bs_args.end(), {"--resume", options.resume_file});
+  }
+  children.push_back(child("bs", "skyweave-bs", bs_args));
   for (int id = 1; id <= n; ++id) {
-    children.push_back(
-        child(uav_name(id), "skyweave-uav", {"--id", std::to_string(id), "--policy", options.policy}));
+    children.push_back(child(uav_name(id), "skyweave-uav",
+                             {"--id", std::to_string(id), "--policy", options.policy, "--episodes",
+                              episodes, "--start-episode", start_episode, "--train-slot",
+                              std::to_string(options.start.train_slot)}));
   }
 
   // Segments left by an earlier run whose launcher was itself killed (its children died with it,

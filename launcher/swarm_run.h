@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/io/config.h"
+#include "common/protocol/learning.h"
 
 namespace skyweave {
 
@@ -17,6 +18,9 @@ struct SwarmOptions {
   std::string dds_profile;
   std::string run_id;  // empty: "swarm-PID-MILLISECONDS"
   double discovery_timeout_s = 60.0;
+  // A resumed run: the checkpoint file the BS restores and where the run starts.
+  std::string resume_file;
+  StartPoint start;
 };
 
 // Throws std::runtime_error naming the failed process ("uav 2 was killed by signal 9 (SIGKILL)").

@@ -7,12 +7,17 @@ int main(int argc, char** argv) {
   CLI::App app{"skyweave UAV: plans one UAV's trajectory and reports its status", "skyweave-uav"};
   RoleProcessArgs args;
   add_role_process_options(app, args);
-  int id = 0;
+  int id = 0, episodes = 1;
   std::string policy = "hover";
+  StartPoint start;
   app.add_option("--id", id, "UAV id, 1..N")->required();
-  app.add_option("--policy", policy, "scripted trajectory policy")
+  app.add_option("--policy", policy, "scripted trajectory policy (learn.algo none)")
       ->check(CLI::IsMember(scripted_policy_names()));
+  app.add_option("--episodes", episodes, "training episodes of the run")->check(CLI::PositiveNumber);
+  app.add_option("--start-episode", start.episode, "wire episode to start at (a resumed run)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--train-slot", start.train_slot, "training slot g at the start (a resumed run)");
   return run_role_process(argc, argv, app, args, [&](const Config& c) {
-    return std::make_unique<UavRole>(c, args.run_id, id, policy);
+    return std::make_unique<UavRole>(c, args.run_id, id, policy, episodes, start);
   });
 }

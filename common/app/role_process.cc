@@ -3,6 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "common/protocol/learning.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/topology.h"
 
@@ -38,7 +39,8 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
   } catch (const ConfigError& e) {
     std::cerr << who << ": " << e.what() << "\n";
     return 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {
+    // A bad role option or input file (an unreadable checkpoint to resume from).
     std::cerr << who << ": error: " << e.what() << "\n";
     return 2;
   }
@@ -46,7 +48,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     DdsOptions options;
     options.run_id = a.run_id;
     options.self = role->name();
-    options.topology = swarm_topology(config.scenario.uavs.count);
+    options.topology = swarm_topology(config.scenario.uavs.count, learning_topics(config));
     options.dds = config.dds;
     options.profile_file = a.dds_profile;
     options.stall_s = config.clock.stall_s;

@@ -25,6 +25,28 @@ void append_episode_row(const EpisodeStats& e, std::string& out) {
   fmt::format_to(it, ",{},{},{}\n", e.max_buffer_bits, e.formation_changes, e.outage_slots);
 }
 
+std::string eval_csv_header() {
+  return "episode,reward_total,completion_slot,delivered_bits,energy_j\n";
+}
+
+void append_eval_row(int train_episodes_done, const std::vector<EpisodeStats>& episodes,
+                     std::string& out) {
+  double reward = 0, completion = 0, delivered = 0, energy = 0;
+  bool all_completed = !episodes.empty();
+  for (const EpisodeStats& e : episodes) {
+    reward += e.reward_total();
+    delivered += static_cast<double>(e.delivered_bits);
+    energy += e.energy_j;
+    completion += e.completion_slot;
+    all_completed = all_completed && e.completion_slot >= 0;
+  }
+  const double n = static_cast<double>(episodes.size());
+  auto it = std::back_inserter(out);
+  fmt::format_to(it, "{},{:.6f},", train_episodes_done, reward / n);
+  if (all_completed) fmt::format_to(it, "{}", completion / n);
+  fmt::format_to(it, ",{},{:.3f}\n", delivered / n, energy / n);
+}
+
 std::string slots_csv_header() {
   return "episode,slot,uav,x,y,buffer_bits,energy_j,battery_j,sensed_bits,sent_bits,next_hop,"
          "channels,reward,cost_c,balance_b,action_src\n";

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/formation/formation.h"
 #include "common/model/episode_stats.h"
@@ -25,6 +26,13 @@ struct SlotRecord {
 
 std::string episodes_csv_header(int uav_count);
 void append_episode_row(const EpisodeStats& e, std::string& out);
+
+// eval.csv (issue 4): one row per evaluation, the means over its `learn.eval_episodes` noise-free
+// episodes; `episode` = training episodes done before it; completion_slot empty unless every one
+// of them completed.
+std::string eval_csv_header();
+void append_eval_row(int train_episodes_done, const std::vector<EpisodeStats>& episodes,
+                     std::string& out);
 
 std::string slots_csv_header();
 void append_slot_row(int episode, int slot, const SlotRecord& r, std::string& out);

@@ -16,8 +16,15 @@ struct Participant {
   TopicSet subscribes = 0;
 };
 
+// Which learning topics a run uses (learn.algo): proposals for BO-MADDPG, experience and policy
+// whenever the BS trains.
+struct LearningTopics {
+  bool proposals = false;
+  bool training = false;
+};
+
 // env, bs, uav 1..N, launcher, in that order.
-std::vector<Participant> swarm_topology(int uavs);
+std::vector<Participant> swarm_topology(int uavs, const LearningTopics& learning = {});
 
 // How many participants other than `self` publish / subscribe `t`.
 int expected_writers(const std::vector<Participant>& all, const std::string& self, Topic t);

@@ -299,9 +299,9 @@ TEST(DdsSession, LargePolicyArrivesOverUdp) {
   EXPECT_EQ(got->actor().size(), 256u * 1024);
   EXPECT_EQ(got->actor().back(), 0.5F);
   // CDR body: run_id 4 + 6 ("large" + NUL) = 10; uav 2 -> 12; version aligned to 16, + 8 -> 24;
-  // slot 4 -> 28; actor 4 + 4 * 262144 -> 1048608; critic length 4 -> 1048612; plus the 4-byte
-  // encapsulation header = 1048616.
-  EXPECT_EQ(bs.serialized_size(Message(policy)), 1048616u);
+  // slot (uint64, aligned) 8 -> 32; actor 4 + 4 * 262144 -> 1048612; critic length 4 -> 1048616;
+  // plus the 4-byte encapsulation header = 1048620.
+  EXPECT_EQ(bs.serialized_size(Message(policy)), 1048620u);
 }
 
 TEST(DdsPingPong, MeasuresRoundTrips) {

@@ -1,0 +1,167 @@
+#include "bs_agent/trainer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "common/learn/checkpoint.h"
+#include "common/learn/serialize.h"
+
+namespace skyweave {
+namespace {
+
+template <class Sequence>
+bool all_finite_floats(const Sequence& values) {
+  for (float v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Trainer::Trainer(const Config& config, int episodes)
+    : config_(config),
+      schedule_(episodes, config.learn),
+      shapes_(maddpg_config(config)),
+      init_rng_(network_init_rng(config.scenario.seed)),
+      maddpg_(shapes_, init_rng_),
+      replay_(shapes_.replay_shape(), shapes_.replay_capacity),
+      batch_(replay_.make_batch(shapes_.batch)),
+      replay_rng_(replay_rng(config.scenario.seed)),
+      next_{static_cast<std::uint32_t>(schedule_.wire_of_train(0)), 0} {}
+
+std::optional<std::string> Trainer::accept(const msg::Experience& e) {
+  const int n = shapes_.agents;
+  if (e.uav() < 1 || e.uav() > n) return "unknown_uav";
+  if (static_cast<int>(e.obs().size()) != shapes_.obs_dim ||
+      static_cast<int>(e.next_obs().size()) != shapes_.obs_dim ||
+      static_cast<int>(e.action().size()) != shapes_.act_dim) {
+    return "out_of_range";
+  }
+  if (!all_finite_floats(e.obs()) || !all_finite_floats(e.next_obs()) ||
+      !all_finite_floats(e.action()) || !std::isfinite(e.reward())) {
+    return "non_finite";
+  }
+  for (float a : e.action()) {
+    if (std::fabs(a) > 1.0F) return "out_of_range";
+  }
+  // UAVs run ahead of the trainer by less than one sync period: a UAV cannot pass a sync point
+  // before the BS has joined every slot up to it.
+  const SlotId id{e.episode(), e.slot()};
+  if (id < next_) return "stale_slot";
+  const std::uint32_t ahead = id.slot - next_.slot;
+  if (id.episode != next_.episode || ahead > static_cast<std::uint32_t>(config_.learn.sync_every)) {
+    return "future_slot";
+  }
+  if (window_.size() <= ahead) window_.resize(ahead + 1);
+  auto& slot = window_[ahead];
+  slot.resize(n);
+  if (slot[e.uav() - 1]) return "duplicate";
+  slot[e.uav() - 1] = e;
+  return std::nullopt;
+}
+
+bool Trainer::ready() const {
+  if (window_.empty() || window_.front().size() != static_cast<std::size_t>(shapes_.agents)) {
+    return false;
+  }
+  for (const auto& part : window_.front()) {
+    if (!part) return false;
+  }
+  return true;
+}
+
+Trainer::Step Trainer::step() {
+  const int n = shapes_.agents, od = shapes_.obs_dim, ad = shapes_.act_dim;
+  Eigen::VectorXf obs(n * od), act(n * ad), reward(n), next_obs(n * od);
+  bool done = false;
+  for (int i = 0; i < n; ++i) {
+    const msg::Experience& e = *window_.front()[i];
+    obs.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.obs().data(), od);
+    act.segment(i * ad, ad) = Eigen::Map<const Eigen::VectorXf>(e.action().data(), ad);
+    reward(i) = e.reward();
+    next_obs.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.next_obs().data(), od);
+    done = done || e.done();
+  }
+  window_.erase(window_.begin());
+  replay_.add(obs, act, reward, next_obs, done);
+  if (replay_.size() >= shapes_.warmup_transitions()) {
+    replay_.sample(replay_rng_, batch_);
+    maddpg_.update(batch_);
+    ++updates_;
+  }
+  ++train_slot_;
+  Step result;
+  if (done) {
+    ++train_episodes_;
+    // No report may be ahead of an episode's end: a UAV acts in the next episode only with the
+    // policy of this sync.
+    window_.clear();
+    next_ = {static_cast<std::uint32_t>(schedule_.wire_of_train(train_episodes_)), 0};
+    result.episode_end = true;
+  } else {
+    ++next_.slot;
+  }
+  result.sync = done || train_slot_ % static_cast<std::uint64_t>(config_.learn.sync_every) == 0;
+  if (result.sync) ++version_;
+  return result;
+}
+
+msg::Policy Trainer::policy(int uav, const std::string& run_id) const {
+  msg::Policy p;
+  p.run_id() = run_id;
+  p.uav(static_cast<std::uint16_t>(uav));
+  p.version(version_);
+  p.slot(train_slot_);
+  const learn::MaddpgAgent& a = maddpg_.agent(uav - 1);
+  p.actor() = learn::mlp_to_floats(a.actor);
+  if (config_.learn.algo == Algo::kBoMaddpg) p.critic() = learn::mlp_to_floats(a.critic);
+  return p;
+}
+
+std::vector<std::uint8_t> Trainer::checkpoint() const {
+  learn::ByteWriter w;
+  w.put_u64(train_slot_);
+  w.put_u64(version_);
+  w.put_u64(updates_);
+  w.put_u32(static_cast<std::uint32_t>(train_episodes_));
+  std::vector<std::uint8_t> bytes = w.bytes();
+  const Rng rngs[] = {replay_rng_};
+  const std::vector<std::uint8_t> nets = learn::encode_checkpoint(maddpg_, replay_, rngs);
+  bytes.insert(bytes.end(), nets.begin(), nets.end());
+  return bytes;
+}
+
+namespace {
+constexpr std::size_t kCounters = 8 + 8 + 8 + 4;
+}  // namespace
+
+StartPoint Trainer::start_of(std::span<const std::uint8_t> payload, const EpisodeSchedule& schedule,
+                             const std::string& what) {
+  if (payload.size() < kCounters) throw std::runtime_error(what + ": truncated counters");
+  learn::ByteReader r(payload.first(kCounters), what);
+  StartPoint start;
+  start.train_slot = r.get_u64();
+  r.get_u64();
+  r.get_u64();
+  const int done = static_cast<int>(r.get_u32());
+  // The episode after the last trained one: the evaluations due after it, if any, come first.
+  start.episode = done == 0 ? 0 : schedule.wire_of_train(done - 1) + 1;
+  return start;
+}
+
+void Trainer::restore(std::span<const std::uint8_t> payload, const std::string& what) {
+  if (payload.size() < kCounters) throw std::runtime_error(what + ": truncated counters");
+  learn::ByteReader r(payload.first(kCounters), what);
+  train_slot_ = r.get_u64();
+  version_ = r.get_u64();
+  updates_ = r.get_u64();
+  train_episodes_ = static_cast<int>(r.get_u32());
+  Rng rngs[] = {replay_rng_};
+  learn::decode_checkpoint(payload.subspan(kCounters), what, maddpg_, replay_, rngs);
+  replay_rng_ = rngs[0];
+  window_.clear();
+  next_ = {static_cast<std::uint32_t>(schedule_.wire_of_train(train_episodes_)), 0};
+}
+
+}  // namespace skyweave

@@ -1,0 +1,54 @@
+#include "uav_agent/policy_copy.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "common/learn/serialize.h"
+
+namespace skyweave {
+namespace {
+
+std::vector<int> sizes(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> s{in};
+  s.insert(s.end(), hidden.begin(), hidden.end());
+  s.push_back(out);
+  return s;
+}
+
+}  // namespace
+
+PolicyCopy::PolicyCopy(const learn::MaddpgConfig& shapes, bool with_critic)
+    : actor_(sizes(shapes.obs_dim, shapes.actor_hidden, shapes.act_dim), learn::Output::kTanh) {
+  if (with_critic) {
+    critic_.emplace(sizes(shapes.critic_input_dim(), shapes.critic_hidden, 1), learn::Output::kLinear);
+    critic_ws_ = critic_->make_workspace(1);
+  }
+  actor_ws_ = actor_.make_workspace(1);
+}
+
+void PolicyCopy::load(const msg::Policy& p) {
+  // Both into scratch copies first: a sample whose critic does not fit must not leave a new
+  // actor behind.
+  learn::Mlp actor = actor_;
+  learn::load_mlp_floats(p.actor(), actor);
+  std::optional<learn::Mlp> critic = critic_;
+  if (critic) {
+    if (p.critic().empty()) throw std::invalid_argument("policy without the critic BO-MADDPG needs");
+    learn::load_mlp_floats(p.critic(), *critic);
+  }
+  actor_ = std::move(actor);
+  critic_ = std::move(critic);
+  tag_ = p.slot();
+}
+
+Eigen::VectorXf PolicyCopy::act(std::span<const float> obs) {
+  const Eigen::Map<const Eigen::VectorXf> o(obs.data(), static_cast<Eigen::Index>(obs.size()));
+  return actor_.forward(o, actor_ws_).col(0);
+}
+
+float PolicyCopy::score(const Eigen::VectorXf& joint_input) {
+  if (!critic_) throw std::logic_error("PolicyCopy::score without a critic copy");
+  return critic_->forward(joint_input, critic_ws_)(0, 0);
+}
+
+}  // namespace skyweave
