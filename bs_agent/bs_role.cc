@@ -12,7 +12,13 @@ BsRole::BsRole(const Config& config, std::string run_id, int episodes, Checkpoin
       view_(config.scenario.uavs.count), episodes_(episodes), sink_(std::move(sink)) {
   if (config.learn.learns()) {
     trainer_.emplace(config, episodes);
-    if (!resume.empty()) trainer_->restore(resume, "resume checkpoint");
+    if (!resume.empty()) {
+      trainer_->restore(resume, "resume checkpoint");
+      first_ = {static_cast<std::uint32_t>(
+                    Trainer::start_of(resume, EpisodeSchedule(episodes, config.learn), "resume checkpoint")
+                        .episode),
+                0};
+    }
   }
 }
 
@@ -59,7 +65,7 @@ void BsRole::maybe_finish(Port& out) {
 
 SlotId BsRole::next_to_decide() const {
   if (current_ && config_.clock.mode == ClockMode::kRealtime) return *current_;
-  return decided_ ? SlotId{decided_->episode, decided_->slot + 1} : SlotId{};
+  return decided_ ? SlotId{decided_->episode, decided_->slot + 1} : first_;
 }
 
 void BsRole::on_slot(const msg::SlotStart& s, Port& out) {

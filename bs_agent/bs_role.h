@@ -69,6 +69,7 @@ class BsRole final : public Role {
   FormationService formation_;
   std::vector<Report> view_;          // newest report per UAV, index i-1
   std::optional<SlotId> decided_;     // last slot a formation was published for
+  SlotId first_{};                    // the run's first slot (a resumed run starts later)
   std::optional<SlotId> current_;     // realtime: the slot the env announced last
   TimeNs slot_start_ns_ = 0;
   std::vector<double> report_age_ms_;

@@ -145,6 +145,7 @@ StartPoint Trainer::start_of(std::span<const std::uint8_t> payload, const Episod
   r.get_u64();
   r.get_u64();
   const int done = static_cast<int>(r.get_u32());
+  start.train_episodes = done;
   // The episode after the last trained one: the evaluations due after it, if any, come first.
   start.episode = done == 0 ? 0 : schedule.wire_of_train(done - 1) + 1;
   return start;

@@ -1,5 +1,7 @@
 #include "launcher/collector.h"
 
+#include <algorithm>
+
 #include "common/io/csv.h"
 #include "common/protocol/records.h"
 #include "common/transport/topology.h"
@@ -10,19 +12,27 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
     : config_(config),
       run_(run),
       options_(std::move(options)),
-      episodes_csv_(run.path() / "episodes.csv"),
-      slots_csv_(run.path() / "slots.csv") {
-  run_.write_file("config.yaml", to_yaml(config_));
-  episodes_csv_.append(episodes_csv_header(config_.scenario.uavs.count));
-  slots_csv_.append(slots_csv_header());
+      episodes_csv_(prepare(run, "episodes.csv", episodes_csv_header(config.scenario.uavs.count),
+                            options_.resumed_after)),
+      slots_csv_(prepare(run, "slots.csv", slots_csv_header(), options_.resumed_after)) {
+  if (options_.resumed_after < 0) run_.write_file("config.yaml", to_yaml(config_));
   if (config_.learn.eval_every > 0) {
-    eval_csv_.emplace(run.path() / "eval.csv");
-    eval_csv_->append(eval_csv_header());
+    eval_csv_.emplace(prepare(run, "eval.csv", eval_csv_header(), options_.resumed_after));
   }
   if (options_.progress) progress_.emplace(options_.episodes);
   for (const Participant& p : swarm_topology(config_.scenario.uavs.count)) {
     if (p.name != name()) sources_.push_back(p.name);
   }
+}
+
+std::filesystem::path Collector::prepare(RunDirectory& run, const std::string& name,
+                                         const std::string& header, int resumed_after) {
+  if (resumed_after < 0) {
+    run.write_file(name, header);
+  } else {
+    run.keep_rows_before_episode(name, resumed_after);
+  }
+  return run.path() / name;
 }
 
 void Collector::on_message(const Message& m, Port&) {
@@ -53,7 +63,10 @@ void Collector::on_episode(const msg::Metrics& m) {
   append_episode_row(e, row);
   episodes_csv_.append(row);
   episodes_.push_back(e);
-  if (progress_) progress_->episode_done(static_cast<int>(episodes_.size()), slots_, e.reward_total());
+  if (progress_) {
+    const int before = std::max(options_.resumed_after, 0);
+    progress_->episode_done(before + static_cast<int>(episodes_.size()), slots_, e.reward_total());
+  }
 }
 
 void Collector::on_eval_episode(const msg::Metrics& m) {

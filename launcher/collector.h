@@ -23,11 +23,15 @@ struct CollectorOptions {
   std::string mode;   // sim | swarm
   int episodes = 1;
   bool progress = true;
+  // A resumed run (`--resume`): the training episodes already done. The run directory's files are
+  // kept up to them and continued; -1 = a new run.
+  int resumed_after = -1;
 };
 
 class Collector final : public Role {
  public:
-  // Writes config.yaml and the CSV headers into `run` right away.
+  // Writes config.yaml and the CSV headers into `run` right away (a resumed run: cuts the CSVs
+  // back to the episodes before the checkpoint instead).
   Collector(const Config& config, RunDirectory& run, CollectorOptions options);
 
   std::string name() const override { return "launcher"; }
@@ -47,6 +51,9 @@ class Collector final : public Role {
                      const std::optional<std::string>& error = std::nullopt);
 
  private:
+  // The CSV `name` ready to be appended to: a new file with its header, or a resumed run's cut back.
+  static std::filesystem::path prepare(RunDirectory& run, const std::string& name,
+                                       const std::string& header, int resumed_after);
   void on_slot_rows(const msg::Metrics& m);
   void on_episode(const msg::Metrics& m);
   void on_eval_episode(const msg::Metrics& m);

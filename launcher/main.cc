@@ -18,6 +18,7 @@
 #include "launcher/bench_learn.h"
 #include "launcher/bo_command.h"
 #include "launcher/collect_run.h"
+#include "launcher/resume.h"
 #include "launcher/sim_run.h"
 #include "launcher/swarm_run.h"
 #include "uav_agent/scripted_policy.h"
@@ -33,10 +34,12 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   std::optional<int> uavs;
   int episodes = 1;
+  bool episodes_given = false;
   std::string out;
   std::optional<std::string> algo;          // learn.algo
   std::optional<int> eval_every;            // learn.eval_every
   std::optional<int> eval_episodes;         // learn.eval_episodes
+  std::string resume;                       // a run directory to continue
 };
 
 void add_run_options(CLI::App& cmd, RunArgs& a) {
@@ -51,7 +54,14 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
                  "evaluate after every K training episodes (overrides learn.eval_every)");
   cmd.add_option("--eval-episodes", a.eval_episodes,
                  "noise-free episodes per evaluation (overrides learn.eval_episodes)");
+  cmd.add_option("--resume", a.resume,
+                 "continue the training run in DIR from its last checkpoint (its own config.yaml; "
+                 "--episodes only to change the run's length)")
+      ->excludes(cmd.get_option("--config"))
+      ->excludes(cmd.get_option("--set"))
+      ->excludes(cmd.get_option("--out"));
 }
+
 
 Config load(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
@@ -63,6 +73,13 @@ Config load(const RunArgs& a) {
   if (a.eval_episodes) sets.push_back("learn.eval_episodes=" + std::to_string(*a.eval_episodes));
   if (a.config_path.empty()) return parse_config("{}", "<defaults>", sets);
   return load_config(a.config_path, sets);
+}
+
+// The configuration and, for --resume, the plan of a run command.
+Config load_run(const RunArgs& a, std::optional<ResumePlan>& plan) {
+  if (a.resume.empty()) return load(a);
+  plan = plan_resume(a.resume, a.episodes_given ? std::optional<int>(a.episodes) : std::nullopt);
+  return plan->config;
 }
 
 std::string default_out(const char* command) {
@@ -185,15 +202,29 @@ int main(int argc, char** argv) {
 
   try {
     if (*sim_cmd) {
-      const Config config = load(sim_args);
-      sim.episodes = sim_args.episodes;
-      sim.out_dir = sim_args.out.empty() ? default_out("sim") : sim_args.out;
+      sim_args.episodes_given = sim_cmd->count("--episodes") > 0;
+      std::optional<ResumePlan> plan;
+      const Config config = load_run(sim_args, plan);
+      sim.episodes = plan ? plan->episodes : sim_args.episodes;
+      sim.out_dir = plan ? sim_args.resume : sim_args.out.empty() ? default_out("sim") : sim_args.out;
+      if (plan) {
+        sim.resume = true;
+        sim.payload = std::move(plan->payload);
+        sim.start = plan->start;
+      }
       run_sim(config, sim);
       std::cout << "run directory: " << sim.out_dir << "\n";
     } else if (*swarm_cmd) {
-      const Config config = load(swarm_args);
-      swarm.episodes = swarm_args.episodes;
-      swarm.out_dir = swarm_args.out.empty() ? default_out("swarm") : swarm_args.out;
+      swarm_args.episodes_given = swarm_cmd->count("--episodes") > 0;
+      std::optional<ResumePlan> plan;
+      const Config config = load_run(swarm_args, plan);
+      swarm.episodes = plan ? plan->episodes : swarm_args.episodes;
+      swarm.out_dir =
+          plan ? swarm_args.resume : swarm_args.out.empty() ? default_out("swarm") : swarm_args.out;
+      if (plan) {
+        swarm.resume_file = plan->checkpoint.string();
+        swarm.start = plan->start;
+      }
       run_swarm(config, swarm);
       std::cout << "run directory: " << swarm.out_dir << "\n";
     } else if (*collect_cmd) {

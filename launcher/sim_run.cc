@@ -10,6 +10,7 @@
 #include "environment/env_role.h"
 #include "bs_agent/checkpoint_files.h"
 #include "launcher/collector.h"
+#include "launcher/resume.h"
 #include "uav_agent/uav_role.h"
 
 namespace skyweave {
@@ -24,11 +25,14 @@ void run_sim(const Config& config, const SimOptions& options) {
     uavs.push_back(
         std::make_unique<UavRole>(config, run_id, id, options.policy, options.episodes, options.start));
   }
-  RunDirectory run(options.out_dir);
+  RunDirectory run = options.resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
   BsRole bs(config, run_id, options.episodes, checkpoint_sink(run.path() / "checkpoints"),
-            options.resume);
+            options.payload);
+  if (!options.resume) write_run_file(run, options.episodes);
 
-  Collector collector(config, run, CollectorOptions{"sim", options.episodes, true});
+  Collector collector(config, run,
+                      CollectorOptions{"sim", options.episodes, true,
+                                       options.resume ? options.start.train_episodes : -1});
   // The collector first (it writes the headers), the env last (its start publishes slot 0).
   InProcessBus bus;
   bus.add(collector);

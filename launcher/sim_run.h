@@ -16,8 +16,9 @@ struct SimOptions {
   std::string policy = "hover";  // hover | random | waypoints
   int episodes = 1;              // training episodes (evaluations come on top, learn.eval_every)
   std::string out_dir;
-  // A resumed run: the BS's checkpoint payload (empty: a fresh run) and where it starts.
-  std::vector<std::uint8_t> resume;
+  // A resumed run (`--resume`): continues out_dir from the BS's checkpoint payload.
+  bool resume = false;
+  std::vector<std::uint8_t> payload;
   StartPoint start;
 };
 

@@ -13,6 +13,7 @@
 #include "common/transport/topology.h"
 #include "launcher/collect_run.h"
 #include "launcher/collector.h"
+#include "launcher/resume.h"
 #include "launcher/shm_cleanup.h"
 #include "launcher/supervisor.h"
 
@@ -45,8 +46,12 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   config.dds.domain = pick_domain(base, run_id);
   const int n = config.scenario.uavs.count;
 
-  RunDirectory run(options.out_dir);
-  Collector collector(config, run, CollectorOptions{"swarm", options.episodes, true});
+  const bool resume = !options.resume_file.empty();
+  RunDirectory run = resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
+  if (!resume) write_run_file(run, options.episodes);
+  Collector collector(config, run,
+                      CollectorOptions{"swarm", options.episodes, true,
+                                       resume ? options.start.train_episodes : -1});
   const std::string config_path = (run.path() / "config.yaml").string();
   std::filesystem::create_directories(run.path() / "logs");
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -40,6 +41,29 @@ RunDirectory::RunDirectory(std::filesystem::path path) : path_(std::move(path)) 
     throw std::runtime_error("cannot create output directory " + path_.string() + ": " +
                              ec.message());
   }
+}
+
+RunDirectory RunDirectory::reopen(std::filesystem::path path) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) {
+    throw std::runtime_error("run directory " + path.string() + " does not exist");
+  }
+  return RunDirectory(std::move(path), Existing{});
+}
+
+void RunDirectory::keep_rows_before_episode(const std::string& name, int episode) const {
+  std::ifstream in(path_ / name);
+  if (!in) throw std::runtime_error("cannot read " + (path_ / name).string());
+  std::string line, kept;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    // A torn last line (a crash mid-write never leaves one, but a copy might) is dropped too.
+    const bool keep = header || (std::atoi(line.c_str()) < episode && in.good());
+    if (keep) kept += line + "\n";
+    header = false;
+  }
+  write_file(name, kept);
 }
 
 void RunDirectory::write_file(const std::string& name, std::string_view content) const {

@@ -14,6 +14,9 @@ class RunDirectory {
   // Creates `path` (and parents). Throws std::runtime_error when it cannot, or when `path` exists
   // and is not an empty directory (a run never overwrites another run's results).
   explicit RunDirectory(std::filesystem::path path);
+  // An existing run directory, to continue (`--resume`). Throws std::runtime_error when `path` is
+  // not a directory.
+  static RunDirectory reopen(std::filesystem::path path);
 
   const std::filesystem::path& path() const { return path_; }
 
@@ -21,6 +24,10 @@ class RunDirectory {
   void write_file(const std::string& name, std::string_view content) const;
 
   // A file that grows by whole blocks.
+  // Rewrites the CSV `name` (atomically) keeping its header and the rows whose first field, the
+  // episode, is below `episode`: what a resumed run redoes goes away.
+  void keep_rows_before_episode(const std::string& name, int episode) const;
+
   class AppendFile {
    public:
     AppendFile(const std::filesystem::path& file);
@@ -37,6 +44,8 @@ class RunDirectory {
   AppendFile open_append(const std::string& name) const { return AppendFile(path_ / name); }
 
  private:
+  struct Existing {};
+  RunDirectory(std::filesystem::path path, Existing) : path_(std::move(path)) {}
   std::filesystem::path path_;
 };
 

@@ -58,6 +58,7 @@ class EpisodeSchedule {
 struct StartPoint {
   int episode = 0;
   std::uint64_t train_slot = 0;
+  int train_episodes = 0;  // training episodes done before it
 };
 
 // The generators of a learning run (SPEC section 8: randomness only from generators whose state

@@ -1,0 +1,36 @@
+// `--resume DIR` (issue 4): continue a training run from its last checkpoint. The run directory
+// holds all it needs: config.yaml (the resolved configuration), run.json (the training episodes
+// the run was started for) and checkpoints/checkpoint.bin (the BS's training state). Every role
+// restarts at the episode after the checkpoint's last training episode (common/protocol/learning.h
+// StartPoint); what the killed run wrote after that point is cut from the CSVs and redone, so the
+// run ends identical to an uninterrupted one (lockstep).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/io/config.h"
+#include "common/io/run_directory.h"
+#include "common/protocol/learning.h"
+
+namespace skyweave {
+
+struct ResumePlan {
+  Config config;
+  int episodes = 1;  // training episodes of the whole run
+  std::filesystem::path checkpoint;
+  std::vector<std::uint8_t> payload;
+  StartPoint start;
+};
+
+// Reads DIR's files; `episodes` (from --episodes) overrides run.json's. Throws
+// std::runtime_error naming the missing or bad file, ConfigError for a bad config.yaml.
+ResumePlan plan_resume(const std::filesystem::path& dir, std::optional<int> episodes);
+
+// run.json: what --resume needs besides config.yaml.
+void write_run_file(const RunDirectory& run, int episodes);
+
+}  // namespace skyweave
