@@ -1,0 +1,89 @@
+// Learning over real processes and real Fast DDS (issue 4): BO-MADDPG trained in a swarm equals
+// the same training in `skyweave sim` byte for byte (episodes, evaluations, the final checkpoint),
+// and a swarm killed after a checkpoint and resumed ends identical to an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "tests/launcher/cli_util.h"
+
+namespace skyweave {
+namespace {
+
+using testing::kPaper;
+using testing::read_file;
+using testing::run_skyweave;
+using testing::scratch;
+namespace fs = std::filesystem;
+
+// Small networks and batches keep the sanitizer build quick; the protocol is the same.
+std::string training_args(int episodes) {
+  return "--config " + kPaper + " --uavs 3 --seed 7 --algo bo_maddpg --episodes " +
+         std::to_string(episodes) +
+         " --eval-every 1 --set episode.slots=30 --set learn.batch=16 --set learn.sync_every=7 "
+         "--set learn.checkpoint_every=2 --set learn.actor_hidden=[16,16] "
+         "--set learn.critic_hidden=[16,16] --set clock.stall_s=30";
+}
+
+void expect_same_files(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"episodes.csv", "slots.csv", "eval.csv", "checkpoints/checkpoint.bin"}) {
+    const std::string x = read_file(a / f), y = read_file(b / f);
+    ASSERT_GT(x.size(), 50u) << a / f;
+    EXPECT_TRUE(x == y) << f << " differs between " << a << " and " << b;
+  }
+}
+
+TEST(LearningSwarm, BoMaddpgSwarmEqualsSim) {
+  const fs::path dir = scratch("learning-swarm");
+  const std::string args = training_args(5);
+  const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const auto swarm = run_skyweave("swarm " + args + " --out " + (dir / "swarm").string());
+  ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
+  expect_same_files(dir / "sim", dir / "swarm");
+  // Both candidates ran at some point, and every slot's row says which.
+  const std::string slots = read_file(dir / "swarm" / "slots.csv");
+  EXPECT_NE(slots.find(",actor\n"), std::string::npos);
+  EXPECT_NE(slots.find(",bo\n"), std::string::npos);
+  const std::string summary = read_file(dir / "swarm" / "summary.json");
+  EXPECT_NE(summary.find("skyweave/experience"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("skyweave/proposal"), std::string::npos) << summary;
+}
+
+TEST(LearningSwarm, KilledAfterACheckpointAndResumedEndsIdentical) {
+  const fs::path dir = scratch("learning-resume");
+  const std::string args = training_args(6);
+  ASSERT_EQ(run_skyweave("sim " + args + " --out " + (dir / "whole").string()).exit_code, 0);
+
+  // The swarm in the background; its launcher is killed with SIGKILL once the first checkpoint
+  // (after training episode 2 of 6) is on disk, so it has written episodes past the checkpoint.
+  const fs::path run = dir / "killed", pid_file = dir / "pid";
+  std::thread launcher([&] {
+    const std::string cmd = "sh -c 'echo $$ > " + pid_file.string() + "; exec " +
+                            std::string(SKYWEAVE_BINARY) + " swarm " + args + " --out " +
+                            run.string() + "' > " + (dir / "killed.log").string() + " 2>&1";
+    (void)std::system(cmd.c_str());
+  });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(run / "checkpoints" / "checkpoint.bin") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const bool checkpointed = fs::exists(run / "checkpoints" / "checkpoint.bin");
+  const pid_t pid = std::atoi(read_file(pid_file).c_str());
+  if (pid > 0) ::kill(pid, SIGKILL);
+  launcher.join();
+  ASSERT_TRUE(checkpointed) << read_file(dir / "killed.log");
+  // Killed mid-run: a finished run would have written its summary.
+  ASSERT_FALSE(fs::exists(run / "summary.json")) << "the run ended before the kill";
+
+  const auto resumed = run_skyweave("swarm --resume " + run.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_files(dir / "whole", run);
+}
+
+}  // namespace
+}  // namespace skyweave
