@@ -8,8 +8,9 @@ namespace skyweave {
 
 BsRole::BsRole(const Config& config, std::string run_id, int episodes, CheckpointSink sink,
                std::span<const std::uint8_t> resume)
-    : config_(config), run_id_(std::move(run_id)), formation_(config.scenario),
-      view_(config.scenario.uavs.count), episodes_(episodes), sink_(std::move(sink)) {
+    : config_(config), run_id_(std::move(run_id)), view_(config.scenario.uavs.count),
+      episodes_(episodes), sink_(std::move(sink)) {
+  if (config.scenario.formation.strategy != "learned") formation_.emplace(config.scenario);
   if (config.learn.learns()) {
     trainer_.emplace(config, episodes);
     if (!resume.empty()) {
@@ -132,7 +133,11 @@ void BsRole::on_deadline(TimeNs, Port& out) {
 }
 
 void BsRole::decide(SlotId id, Port& out) {
-  if (id.slot == 0) formation_.reset();  // every episode starts unformed
+  if (!formation_) {
+    decided_ = id;  // `learned`: the reports are only counted; the env forms from the actions
+    return;
+  }
+  if (id.slot == 0) formation_->reset();  // every episode starts unformed
   const Scenario& sc = config_.scenario;
   std::vector<UavStatus> status(view_.size());
   bool stale = false;
@@ -150,7 +155,7 @@ void BsRole::decide(SlotId id, Port& out) {
     }
   }
   if (stale) ++stale_formations_;
-  msg::FormationUpdate f = formation_update(formation_.decide(status), run_id_, id.episode, id.slot);
+  msg::FormationUpdate f = formation_update(formation_->decide(status), run_id_, id.episode, id.slot);
   f.stale_reports(stale ? 1 : 0);
   out.publish(f);
   decided_ = id;

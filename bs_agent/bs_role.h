@@ -66,7 +66,7 @@ class BsRole final : public Role {
 
   const Config& config_;
   std::string run_id_;
-  FormationService formation_;
+  std::optional<FormationService> formation_;  // none for `learned`: the env forms from the actions
   std::vector<Report> view_;          // newest report per UAV, index i-1
   std::optional<SlotId> decided_;     // last slot a formation was published for
   SlotId first_{};                    // the run's first slot (a resumed run starts later)

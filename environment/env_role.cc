@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/formation/learned.h"
 #include "common/model/observation.h"
 #include "common/protocol/formation_msg.h"
 #include "common/protocol/metrics.h"
@@ -16,6 +17,7 @@ EnvRole::EnvRole(const Config& config, std::string run_id, int episodes, int fir
       schedule_(episodes, config.learn),
       first_episode_(first_episode),
       env_(config.scenario),
+      learned_(config.scenario.formation.strategy == "learned"),
       actions_(config.scenario.uavs.count) {}
 
 void EnvRole::start(Port& out) {
@@ -109,6 +111,7 @@ void EnvRole::on_formation(const msg::FormationUpdate& f, Port& out) {
   const SlotId id{f.episode(), f.slot()};
   const bool lockstep = config_.clock.mode == ClockMode::kLockstep;
   if (f.run_id() != run_id_) return rejects_.reject("wrong_run");
+  if (learned_) return rejects_.reject("bad_formation");  // the actions carry the hops
   // Realtime takes the newest formation that is not ahead of the slot; lockstep exactly this one.
   if (id > current()) return rejects_.reject("future_slot");
   if (lockstep ? id < current()
@@ -127,7 +130,7 @@ void EnvRole::on_formation(const msg::FormationUpdate& f, Port& out) {
 }
 
 void EnvRole::try_step(Port& out) {
-  if (config_.clock.mode != ClockMode::kLockstep || !formation_) return;
+  if (config_.clock.mode != ClockMode::kLockstep || (!formation_ && !learned_)) return;
   for (const auto& a : actions_) {
     if (!a) return;
   }
@@ -146,6 +149,17 @@ void EnvRole::on_deadline(TimeNs, Port& out) {
 void EnvRole::step(Port& out) {
   const int n = config_.scenario.uavs.count;
   const SlotId id = current();
+  if (learned_) {
+    // Joint-MADDPG: Phi(t) from the hops the actions chose (a missing action: the BS).
+    std::vector<int> chosen(n, kBaseStation);
+    for (int i = 0; i < n; ++i) {
+      if (actions_[i] && actions_[i]->hop() > 0) chosen[i] = actions_[i]->hop();
+    }
+    const FormationDecision d =
+        decide_learned(config_.scenario, env_.status_reports(), env_.state().formation, chosen);
+    formation_ = formation_update(d, run_id_, id.episode, id.slot);
+    checked_formation_ = d.formation;
+  }
   if (formation_) {
     env_.apply_formation(*checked_formation_);
     last_formation_ = *formation_;
@@ -221,7 +235,9 @@ std::string EnvRole::waiting_for() const {
     if (actions_[i]) continue;
     missing += (missing.empty() ? "the action of " : ", ") + uav_name(static_cast<int>(i) + 1);
   }
-  if (!formation_) missing += std::string(missing.empty() ? "" : "; ") + "the formation from bs";
+  if (!formation_ && !learned_) {
+    missing += std::string(missing.empty() ? "" : "; ") + "the formation from bs";
+  }
   const SlotId id = current();
   return missing + " (episode " + std::to_string(id.episode) + ", slot " + std::to_string(id.slot) + ")";
 }

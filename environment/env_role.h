@@ -57,6 +57,7 @@ class EnvRole final : public Role {
   EpisodeSchedule schedule_;
   int first_episode_;
   Environment env_;
+  bool learned_;     // formation.strategy learned: the env forms Phi(t) from the actions' hops
   int episode_ = 0;  // on the wire: training and evaluation episodes alike
   EpisodePlan plan_;
   EpisodeStats stats_;

@@ -133,13 +133,14 @@ std::vector<std::vector<Vec2>> resolve_waypoints(const ConfigDraft& d) {
 }
 
 // Joint-MADDPG's actor picks the hops (formation.strategy learned); no other algorithm has hops to
-// give. `--algo joint` alone switches the strategy; an explicit other strategy is an error.
+// give. learn.algo joint switches the strategy, also over a scenario file's (configs/paper.yaml
+// names eda_nf); only an override (`--set formation.strategy=...`) naming another is an error.
 void resolve_learned_formation(ConfigDraft& d) {
   std::string& strategy = d.config.scenario.formation.strategy;
   const bool joint = d.config.learn.algo == Algo::kJoint;
   const Origin& origin = d.origins.at("formation.strategy");
   if (joint && strategy != "learned") {
-    if (d.given("formation.strategy")) {
+    if (d.given("formation.strategy") && origin.file == "--set") {
       config_fail(origin, "formation.strategy", strategy + " does not go with learn.algo joint",
                   "learned");
     }

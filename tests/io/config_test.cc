@@ -166,8 +166,12 @@ TEST(Config, LearnAndBoKeys) {
 
 TEST(Config, JointMaddpgTakesTheLearnedFormation) {
   EXPECT_EQ(parse_config("learn:\n  algo: joint\n", "s.yaml").scenario.formation.strategy, "learned");
-  EXPECT_EQ(error_of("learn:\n  algo: joint\nformation:\n  strategy: eda_nf\n"),
-            "config error: s.yaml:4: formation.strategy: eda_nf does not go with learn.algo joint "
+  // A scenario file's strategy gives way (paper.yaml names eda_nf); an override does not.
+  EXPECT_EQ(parse_config("learn:\n  algo: joint\nformation:\n  strategy: eda_nf\n", "s.yaml")
+                .scenario.formation.strategy,
+            "learned");
+  EXPECT_EQ(error_of("learn:\n  algo: joint\n", {"formation.strategy=eda_nf"}),
+            "config error: --set:1: formation.strategy: eda_nf does not go with learn.algo joint "
             "(allowed: learned)");
   EXPECT_EQ(error_of("formation:\n  strategy: learned\n"),
             "config error: s.yaml:2: formation.strategy: learned needs learn.algo joint (allowed: "

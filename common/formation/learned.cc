@@ -1,0 +1,21 @@
+#include "common/formation/learned.h"
+
+#include "common/formation/decision.h"
+#include "common/formation/scores.h"
+
+namespace skyweave {
+
+FormationDecision decide_learned(const Scenario& s, const std::vector<UavStatus>& status,
+                                 const Formation& current, const std::vector<int>& chosen) {
+  const int n = static_cast<int>(status.size());
+  Formation hops(n);
+  for (int i = 1; i <= n; ++i) {
+    const int j = chosen[i - 1];
+    if (j >= 1 && j <= n && status[i - 1].alive && can_relay(status, hops, i, j)) {
+      hops.link(i).next_hop = j;
+    }
+  }
+  return decide_with_hops(s, status, current, hops, formation_scores(s, status));
+}
+
+}  // namespace skyweave
