@@ -186,7 +186,18 @@ void EnvRole::step(Port& out) {
   rows.kind(msg::MetricsKind::SLOT);
   rows.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
   rows.slot(id.slot);
-  for (int i = 1; i <= n; ++i) rows.rows().push_back(slot_row(env_.state(), i, scores, sources[i - 1]));
+  for (int i = 1; i <= n; ++i) {
+    msg::SlotRow row = slot_row(env_.state(), i, scores, sources[i - 1]);
+    if (const auto& a = actions_[i - 1]) {
+      row.actor_ax(a->actor_ax());
+      row.actor_ay(a->actor_ay());
+      row.bo_ax(a->bo_ax());
+      row.bo_ay(a->bo_ay());
+      row.q_actor(a->q_actor());
+      row.q_bo(a->q_bo());
+    }
+    rows.rows().push_back(row);
+  }
   slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
   // Evaluation episodes stay out of slots.csv, whose episodes are episodes.csv's.
   const bool rows_wanted = !plan_.eval;

@@ -19,6 +19,9 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
   if (config_.learn.eval_every > 0) {
     eval_csv_.emplace(prepare(run, "eval.csv", eval_csv_header(), options_.resumed_after));
   }
+  if (config_.learn.algo == Algo::kBoMaddpg) {
+    decisions_csv_.emplace(prepare(run, "decisions.csv", decisions_csv_header(), options_.resumed_after));
+  }
   if (options_.progress) progress_.emplace(options_.episodes);
   for (const Participant& p : swarm_topology(config_.scenario.uavs.count)) {
     if (p.name != name()) sources_.push_back(p.name);
@@ -48,7 +51,14 @@ void Collector::on_message(const Message& m, Port&) {
 
 void Collector::on_slot_rows(const msg::Metrics& m) {
   for (const msg::SlotRow& row : m.rows()) {
-    append_slot_row(static_cast<int>(m.episode()), static_cast<int>(m.slot()), slot_record(row), rows_);
+    const SlotRecord record = slot_record(row);
+    append_slot_row(static_cast<int>(m.episode()), static_cast<int>(m.slot()), record, rows_);
+    if (decisions_csv_) {
+      append_decision_row(static_cast<int>(m.episode()), static_cast<int>(m.slot()), record,
+                          {row.actor_ax(), row.actor_ay(), row.bo_ax(), row.bo_ay(), row.q_actor(),
+                           row.q_bo()},
+                          decisions_);
+    }
   }
   ++slots_;
 }
@@ -58,6 +68,8 @@ void Collector::on_episode(const msg::Metrics& m) {
   // this episode's rows are all in rows_.
   slots_csv_.append(rows_);
   rows_.clear();
+  if (decisions_csv_) decisions_csv_->append(decisions_);
+  decisions_.clear();
   const EpisodeStats e = episode_stats(static_cast<int>(m.episode()), m.episode_row());
   std::string row;
   append_episode_row(e, row);

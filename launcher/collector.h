@@ -65,6 +65,8 @@ class Collector final : public Role {
   RunDirectory::AppendFile episodes_csv_;
   RunDirectory::AppendFile slots_csv_;
   std::optional<RunDirectory::AppendFile> eval_csv_;  // runs with evaluations only
+  std::optional<RunDirectory::AppendFile> decisions_csv_;  // BO-MADDPG runs only
+  std::string decisions_;                                 // this episode's decisions.csv rows
   std::vector<EpisodeStats> eval_batch_;              // the evaluation in progress
   std::string rows_;  // this episode's slots.csv rows
   std::vector<EpisodeStats> episodes_;

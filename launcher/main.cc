@@ -1,5 +1,5 @@
 // `skyweave`: the launcher. Subcommands: sim (one process, no DDS), swarm (one process per role
-// over Fast DDS), collect, bench, config. Exit codes: 0 done, 1 runtime failure, 2 bad command
+// over Fast DDS), collect, bench, bo, config, plot. Exit codes: 0 done, 1 runtime failure, 2 bad command
 // line or configuration (nothing written).
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -18,6 +18,7 @@
 #include "launcher/bench_learn.h"
 #include "launcher/bo_command.h"
 #include "launcher/collect_run.h"
+#include "launcher/plot_command.h"
 #include "launcher/resume.h"
 #include "launcher/sim_run.h"
 #include "launcher/swarm_run.h"
@@ -189,6 +190,12 @@ int main(int argc, char** argv) {
   resolve_cmd->add_option("--config", resolve_args.config_path, "scenario YAML");
   resolve_cmd->add_option("--set", resolve_args.sets, "override a config key, KEY=VALUE");
 
+  std::string plot_dir;
+  auto* plot_cmd =
+      app.add_subcommand("plot", "draw the figures of a run directory into DIR/plots/ (matplotlib)");
+  plot_cmd->add_option("DIR", plot_dir, "run directory (episodes.csv, slots.csv, config.yaml)")
+      ->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -248,6 +255,8 @@ int main(int argc, char** argv) {
       }
     } else if (*resolve_cmd) {
       std::cout << to_yaml(load(resolve_args));
+    } else if (*plot_cmd) {
+      return run_plot(plot_dir);
     }
   } catch (const ConfigError& e) {
     std::cerr << e.what() << "\n";

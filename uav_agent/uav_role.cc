@@ -288,6 +288,12 @@ void UavRole::send_action(const Pending& p, const std::vector<float>& executed,
   action.source(source);
   action.q_actor(q_actor);
   action.q_bo(q_bo);
+  if (config_.learn.algo == Algo::kBoMaddpg) {
+    action.actor_ax(p.actor(0));
+    action.actor_ay(p.actor(1));
+    action.bo_ax(static_cast<float>(p.bo.ax));
+    action.bo_ay(static_cast<float>(p.bo.ay));
+  }
   out.publish(action);
   if (training()) transition_ = Transition{p.slot, p.features, executed};
 }

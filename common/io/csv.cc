@@ -47,6 +47,17 @@ void append_eval_row(int train_episodes_done, const std::vector<EpisodeStats>& e
   fmt::format_to(it, ",{},{:.3f}\n", delivered / n, energy / n);
 }
 
+std::string decisions_csv_header() {
+  return "episode,slot,uav,actor_ax,actor_ay,bo_ax,bo_ay,q_actor,q_bo,action_src\n";
+}
+
+void append_decision_row(int episode, int slot, const SlotRecord& r, const DecisionRecord& d,
+                         std::string& out) {
+  fmt::format_to(std::back_inserter(out), "{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n",
+                 episode, slot, r.uav, d.actor_ax, d.actor_ay, d.bo_ax, d.bo_ay, d.q_actor, d.q_bo,
+                 r.action_src);
+}
+
 std::string slots_csv_header() {
   return "episode,slot,uav,x,y,buffer_bits,energy_j,battery_j,sensed_bits,sent_bits,next_hop,"
          "channels,reward,cost_c,balance_b,action_src\n";

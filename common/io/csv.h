@@ -34,6 +34,15 @@ std::string eval_csv_header();
 void append_eval_row(int train_episodes_done, const std::vector<EpisodeStats>& episodes,
                      std::string& out);
 
+// decisions.csv (BO-MADDPG runs): per (episode, slot, uav) both candidates, the critic copy's
+// scores and the choice (SPEC section 5: "both candidates and the choice are logged").
+struct DecisionRecord {
+  float actor_ax = 0, actor_ay = 0, bo_ax = 0, bo_ay = 0, q_actor = 0, q_bo = 0;
+};
+std::string decisions_csv_header();
+void append_decision_row(int episode, int slot, const SlotRecord& r, const DecisionRecord& d,
+                         std::string& out);
+
 std::string slots_csv_header();
 void append_slot_row(int episode, int slot, const SlotRecord& r, std::string& out);
 

@@ -164,6 +164,13 @@ TEST(Config, LearnAndBoKeys) {
             "layered, joint, bo_maddpg)");
 }
 
+TEST(Config, LearningRunsAreLockstep) {
+  EXPECT_EQ(error_of("clock:\n  mode: realtime\nlearn:\n  algo: layered\n"),
+            "config error: s.yaml:2: clock.mode: realtime does not go with learn.algo layered "
+            "(learning runs are lockstep) (allowed: lockstep)");
+  EXPECT_EQ(error_of("clock:\n  mode: realtime\nlearn:\n  algo: none\n"), "");
+}
+
 TEST(Config, JointMaddpgTakesTheLearnedFormation) {
   EXPECT_EQ(parse_config("learn:\n  algo: joint\n", "s.yaml").scenario.formation.strategy, "learned");
   // A scenario file's strategy gives way (paper.yaml names eda_nf); an override does not.

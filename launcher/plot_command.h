@@ -1,0 +1,21 @@
+// `skyweave plot DIR`: the figures of a run directory (SPEC section 7, `plots/`), drawn by
+// scripts/plot.py (Python 3 + matplotlib) into DIR/plots/: learning_curve.png, trajectories.png,
+// buffers.png and remaining_bits.csv. The script is found at SKYWEAVE_PLOT_SCRIPT in the
+// environment, else at the source tree's scripts/plot.py (compiled in); the interpreter is
+// SKYWEAVE_PYTHON, else /usr/bin/python3 when it exists, else python3 on PATH.
+#pragma once
+
+#include <string>
+
+namespace skyweave {
+
+// The script and the interpreter run_plot would use.
+std::string plot_script();
+std::string plot_python();
+
+// Runs `PYTHON SCRIPT DIR`, its stdout and stderr those of this process, and returns its exit
+// code: 0 done, 1 matplotlib missing (or the script or interpreter cannot be run), 2 a bad run
+// directory.
+int run_plot(const std::string& dir);
+
+}  // namespace skyweave
