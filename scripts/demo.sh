@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds the release build and runs the default scenario
-# (configs/paper.yaml) as a local swarm of processes over Fast DDS. Extra arguments go to
-# `skyweave swarm`, e.g. scripts/demo.sh --episodes 20 --uavs 5.
+# The main job: installs what is missing, builds the release build, trains BO-MADDPG on the
+# default scenario (configs/paper.yaml) as a local swarm of processes over Fast DDS for a short
+# budget (40 training episodes with a noise-free evaluation after every 5: about 3 minutes on
+# 2 cores), then draws the figures into the run directory's plots/. Extra arguments go to
+# `skyweave swarm`, e.g. scripts/demo.sh --episodes 100 --uavs 5.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
 scripts/build.sh release
 out=${SKYWEAVE_OUT:-runs/demo-$(date +%Y%m%d-%H%M%S)}
-build/release/bin/skyweave swarm --config configs/paper.yaml --policy random --episodes 10 \
-  --out "$out" "$@"
-echo "summary: $out/summary.json"
+build/release/bin/skyweave swarm --config configs/paper.yaml --algo bo_maddpg --episodes 40 \
+  --eval-every 5 --out "$out" "$@"
+build/release/bin/skyweave plot "$out"
+echo "summary: $out/summary.json; figures: $out/plots/"

@@ -26,4 +26,6 @@ for algo in layered bo_maddpg; do
       --eval-every 1 --out "$dir"
   done
 done
-python3 scripts/learning_curves.py "$out"
+# Debian's python3 has python3-matplotlib; a python3 earlier on PATH (pyenv, venv) may not.
+python=${SKYWEAVE_PYTHON:-$([[ -x /usr/bin/python3 ]] && echo /usr/bin/python3 || echo python3)}
+"$python" scripts/learning_curves.py "$out"
