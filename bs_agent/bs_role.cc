@@ -54,7 +54,10 @@ void BsRole::on_experience(const msg::Experience& e, Port& out) {
 
 void BsRole::maybe_finish(Port& out) {
   if (!run_ended_ || (trainer_ && trainer_->train_episodes() < episodes_)) return;
-  if (trainer_ && sink_) sink_(trainer_->checkpoint(), trainer_->train_episodes());
+  // The final state, unless checkpoints are off (learn.checkpoint_every 0).
+  if (trainer_ && sink_ && config_.learn.checkpoint_every > 0) {
+    sink_(trainer_->checkpoint(), trainer_->train_episodes());
+  }
   msg::Metrics final = final_metrics(run_id_, "bs", rejects_);
   add_counter(final, "formations_on_stale_reports", stale_formations_);
   if (trainer_) add_counter(final, "maddpg_updates", trainer_->updates());

@@ -50,7 +50,7 @@ std::optional<std::string> Trainer::accept(const msg::Experience& e) {
   const SlotId id{e.episode(), e.slot()};
   if (id < next_) return "stale_slot";
   const std::uint32_t ahead = id.slot - next_.slot;
-  if (id.episode != next_.episode || ahead > static_cast<std::uint32_t>(config_.learn.sync_every)) {
+  if (id.episode != next_.episode || ahead >= static_cast<std::uint32_t>(config_.learn.sync_every)) {
     return "future_slot";
   }
   if (window_.size() <= ahead) window_.resize(ahead + 1);

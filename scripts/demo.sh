@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds the release build, trains BO-MADDPG on the
 # default scenario (configs/paper.yaml) as a local swarm of processes over Fast DDS for a short
-# budget (40 training episodes with a noise-free evaluation after every 5: about 3 minutes on
+# budget (100 training episodes with a noise-free evaluation after every 5: about 2 minutes on
 # 2 cores), then draws the figures into the run directory's plots/. Extra arguments go to
 # `skyweave swarm`, e.g. scripts/demo.sh --episodes 100 --uavs 5.
 set -euo pipefail
@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
 scripts/build.sh release
 out=${SKYWEAVE_OUT:-runs/demo-$(date +%Y%m%d-%H%M%S)}
-build/release/bin/skyweave swarm --config configs/paper.yaml --algo bo_maddpg --episodes 40 \
+build/release/bin/skyweave swarm --config configs/paper.yaml --algo bo_maddpg --episodes 100 \
   --eval-every 5 --out "$out" "$@"
 build/release/bin/skyweave plot "$out"
 echo "summary: $out/summary.json; figures: $out/plots/"

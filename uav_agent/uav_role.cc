@@ -311,6 +311,7 @@ void UavRole::on_policy(const msg::Policy& p, Port& out) {
   if (p.run_id() != run_id_) return rejects_.reject("wrong_run");
   if (p.uav() < 1 || p.uav() > n_) return rejects_.reject("unknown_uav");
   if (p.uav() != id_) return;
+  if (!copy_) return rejects_.reject("unexpected");  // this algorithm runs no actor
   if (!all_finite_floats(p.actor()) || !all_finite_floats(p.critic())) {
     return rejects_.reject("non_finite");
   }
