@@ -108,14 +108,28 @@ void BsRole::on_status(const msg::Status& s, Port& out) {
   if (id != next && !(decided_ ? is_successor(*decided_, id) : false) && !(realtime && id < next)) {
     return rejects_.reject("future_slot");
   }
-  if (!realtime && r.present && r.slot == id) return rejects_.reject("duplicate");
-  r = Report{UavStatus{s.uav(), {s.x(), s.y()}, s.buffer_bits(), s.energy_j(),
-                       s.covered_gu_bits(), s.alive()},
-             id, static_cast<TimeNs>(s.sent_ns()), true};
-  if (!realtime || current_) {
-    const SlotId target = realtime ? *current_ : id;
-    if ((!decided_ || target > *decided_) && all_reports_of(target)) decide(target, out);
+  const Report report{UavStatus{s.uav(), {s.x(), s.y()}, s.buffer_bits(), s.energy_j(),
+                                s.covered_gu_bits(), s.alive()},
+                      id, static_cast<TimeNs>(s.sent_ns()), true};
+  if (realtime) {
+    r = report;
+    if (current_ && (!decided_ || *current_ > *decided_) && all_reports_of(*current_)) {
+      decide(*current_, out);
+    }
+    return;
   }
+  // Lockstep: one set of reports per candidate slot, so a sample for the other candidate (a
+  // forged first slot of the next episode) cannot displace a real report of the slot awaited.
+  auto& set = candidates_[id];
+  set.resize(view_.size());
+  if (set[s.uav() - 1]) return rejects_.reject("duplicate");
+  set[s.uav() - 1] = report;
+  for (const auto& part : set) {
+    if (!part) return;
+  }
+  for (std::size_t i = 0; i < view_.size(); ++i) view_[i] = *set[i];
+  candidates_.clear();
+  decide(id, out);
 }
 
 bool BsRole::all_reports_of(SlotId id) const {
@@ -172,8 +186,13 @@ std::string BsRole::waiting_for() const {
   }
   std::string missing;
   const SlotId next = next_to_decide();
+  const auto set = candidates_.find(next);
   for (std::size_t i = 0; i < view_.size(); ++i) {
-    if (view_[i].present && view_[i].slot == next) continue;
+    const bool lockstep_in = set != candidates_.end() && set->second.size() > i && set->second[i];
+    if (lockstep_in || (config_.clock.mode == ClockMode::kRealtime && view_[i].present &&
+                        view_[i].slot == next)) {
+      continue;
+    }
     missing += (missing.empty() ? "the status of " : ", ") + uav_name(static_cast<int>(i) + 1);
   }
   return missing + " (episode " + std::to_string(next.episode) + ", slot " +

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -67,7 +68,9 @@ class BsRole final : public Role {
   const Config& config_;
   std::string run_id_;
   std::optional<FormationService> formation_;  // none for `learned`: the env forms from the actions
-  std::vector<Report> view_;          // newest report per UAV, index i-1
+  std::vector<Report> view_;          // newest report per UAV, index i-1 (what it forms on)
+  // Lockstep: the reports of each slot that may come next, index i-1, until one set is complete.
+  std::map<SlotId, std::vector<std::optional<Report>>> candidates_;
   std::optional<SlotId> decided_;     // last slot a formation was published for
   SlotId first_{};                    // the run's first slot (a resumed run starts later)
   std::optional<SlotId> current_;     // realtime: the slot the env announced last
