@@ -7,17 +7,6 @@
 #include "common/learn/serialize.h"
 
 namespace skyweave {
-namespace {
-
-template <class Sequence>
-bool all_finite_floats(const Sequence& values) {
-  for (float v : values) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 Trainer::Trainer(const Config& config, int episodes)
     : config_(config),

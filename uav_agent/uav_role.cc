@@ -15,14 +15,6 @@ bool finite_in_unit_box(float x, float y) {
   return std::isfinite(x) && std::isfinite(y) && std::fabs(x) <= 1.0F && std::fabs(y) <= 1.0F;
 }
 
-template <class Sequence>
-bool all_finite_floats(const Sequence& values) {
-  for (float v : values) {
-    if (!std::isfinite(v)) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 UavRole::UavRole(const Config& config, std::string run_id, int id, const std::string& policy,

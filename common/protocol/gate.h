@@ -41,6 +41,15 @@ class RejectCounter {
   std::map<std::string, std::uint64_t> counts_;  // ordered by name: deterministic output
 };
 
+// Every float of a sequence (features, weights) is finite.
+template <class Sequence>
+bool all_finite_floats(const Sequence& values) {
+  for (float v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
 inline bool all_finite() { return true; }
 template <typename... T>
 bool all_finite(double v, T... rest) {
