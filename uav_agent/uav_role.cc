@@ -191,45 +191,47 @@ void UavRole::try_act(Port& out) {
   const Algo algo = config_.learn.algo;
   if (algo == Algo::kNone) {
     send_action(p, {}, msg::ActionSource::SCRIPT, -1, 0, 0, out);
-    pending_.reset();
-    return;
-  }
-  if (algo == Algo::kBo) {
+  } else if (algo == Algo::kBo) {
     send_action(p, {static_cast<float>(p.bo.ax), static_cast<float>(p.bo.ay)}, msg::ActionSource::BO,
                 -1, 0, 0, out);
   } else if (algo == Algo::kLayered || algo == Algo::kJoint) {
-    const int hop = algo == Algo::kJoint ? joint_hop({p.actor.data(), static_cast<std::size_t>(p.actor.size())}, id_) : -1;
-    send_action(p, {p.actor.data(), p.actor.data() + p.actor.size()}, msg::ActionSource::ACTOR, hop,
-                0, 0, out);
-  } else {
-    // BO-MADDPG: Q_i(o, a, a_-i) for both candidates, once every peer's proposal is in.
-    const auto& peers = proposals_[p.slot];
-    for (const auto& peer : peers) {
-      if (!peer) return;
-    }
-    const int od = shapes_.obs_dim, ad = shapes_.act_dim;
-    Eigen::VectorXf input(shapes_.critic_input_dim());
-    for (int j = 0; j < n_; ++j) {
-      const msg::Proposal& q = *peers[j];
-      input.segment(j * od, od) = Eigen::Map<const Eigen::VectorXf>(q.obs().data(), od);
-      input(n_ * od + j * ad) = q.actor_ax();
-      input(n_ * od + j * ad + 1) = q.actor_ay();
-    }
-    const int mine = n_ * od + (id_ - 1) * ad;
-    input.segment(mine, ad) = p.actor.head(ad);
-    const float q_actor = copy_->score(input);
-    input(mine) = static_cast<float>(p.bo.ax);
-    input(mine + 1) = static_cast<float>(p.bo.ay);
-    const float q_bo = copy_->score(input);
-    if (q_bo > q_actor) {
-      send_action(p, {static_cast<float>(p.bo.ax), static_cast<float>(p.bo.ay)},
-                  msg::ActionSource::BO, -1, q_actor, q_bo, out);
-    } else {
-      send_action(p, {p.actor(0), p.actor(1)}, msg::ActionSource::ACTOR, -1, q_actor, q_bo, out);
-    }
+    const std::vector<float> a(p.actor.data(), p.actor.data() + p.actor.size());
+    send_action(p, a, msg::ActionSource::ACTOR, algo == Algo::kJoint ? joint_hop(a, id_) : -1, 0, 0,
+                out);
+  } else if (!arbitrate(p, out)) {
+    return;  // a peer's proposal is still out
   }
   proposals_.erase(proposals_.begin(), proposals_.upper_bound(p.slot));
   pending_.reset();
+}
+
+// BO-MADDPG (Algorithm 2): Q_i(o, a, a_-i) for both candidates, once every peer's proposal is in.
+bool UavRole::arbitrate(const Pending& p, Port& out) {
+  const auto& peers = proposals_[p.slot];
+  for (const auto& peer : peers) {
+    if (!peer) return false;
+  }
+  const int od = shapes_.obs_dim, ad = shapes_.act_dim;
+  Eigen::VectorXf input(shapes_.critic_input_dim());
+  for (int j = 0; j < n_; ++j) {
+    const msg::Proposal& q = *peers[j];
+    input.segment(j * od, od) = Eigen::Map<const Eigen::VectorXf>(q.obs().data(), od);
+    input(n_ * od + j * ad) = q.actor_ax();
+    input(n_ * od + j * ad + 1) = q.actor_ay();
+  }
+  const int mine = n_ * od + (id_ - 1) * ad;
+  input.segment(mine, ad) = p.actor.head(ad);
+  const float q_actor = copy_->score(input);
+  input(mine) = static_cast<float>(p.bo.ax);
+  input(mine + 1) = static_cast<float>(p.bo.ay);
+  const float q_bo = copy_->score(input);
+  if (q_bo > q_actor) {
+    send_action(p, {static_cast<float>(p.bo.ax), static_cast<float>(p.bo.ay)},
+                msg::ActionSource::BO, -1, q_actor, q_bo, out);
+  } else {
+    send_action(p, {p.actor(0), p.actor(1)}, msg::ActionSource::ACTOR, -1, q_actor, q_bo, out);
+  }
+  return true;
 }
 
 void UavRole::plan(Pending& p, Port& out) {

@@ -79,6 +79,8 @@ class UavRole final : public Role {
   void send_status(const msg::Observation& o, Port& out);
   void try_act(Port& out);
   void plan(Pending& p, Port& out);
+  // Sends the better candidate; false while a peer's proposal is missing.
+  bool arbitrate(const Pending& p, Port& out);
   void send_action(const Pending& p, const std::vector<float>& executed, msg::ActionSource source,
                    int hop, float q_actor, float q_bo, Port& out);
   std::uint64_t needed_policy() const;
