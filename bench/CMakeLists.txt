@@ -3,3 +3,10 @@ target_link_libraries(model_bench PRIVATE skyweave_env_role skyweave_bs_role ben
 include(${CMAKE_CURRENT_SOURCE_DIR}/bo_measure.cmake)
 add_executable(learn_bench learn_bench.cc)
 target_link_libraries(learn_bench PRIVATE skyweave_common benchmark::benchmark)
+# The single-core FP32 peak the MADDPG GFLOP/s are measured against (README "Performance"):
+# x86 vector intrinsics of the ISA this build targets, so only with -march=native.
+if(SKYWEAVE_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_executable(peak_flops peak_flops.cc)
+  target_compile_options(peak_flops PRIVATE ${SKYWEAVE_WARNINGS})
+  target_link_libraries(peak_flops PRIVATE Eigen3::Eigen)
+endif()

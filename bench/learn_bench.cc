@@ -1,18 +1,25 @@
 // MADDPG training throughput (paper section IV-B, eq. 15-18; issue 4 "Benchmark figures"):
 // updates/s and GFLOP/s (from Maddpg::update_flops) for N = 3, 8, 16 agents with SPEC section 5's
 // observation size 9 + 2 (N - 1), 2-D actions, hidden 64 and 128, batch 256; and batch-1 actor
-// inferences/s, the UAV's per-slot cost. Single-threaded: Eigen is built without OpenMP.
+// inferences/s, the UAV's per-slot cost. The update on 1 and 2 threads (learn.threads, Maddpg's
+// worker pool; Eigen itself is built without OpenMP), timed in wall-clock time; and what a round
+// of the pool costs against starting and joining a thread per update.
 #include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <thread>
 
 #include "common/learn/maddpg.h"
 #include "common/learn/replay.h"
+#include "common/learn/worker_pool.h"
 #include "common/util/rng.h"
 
 namespace skyweave::learn {
 namespace {
 
-MaddpgConfig bench_config(int agents, int hidden) {
+MaddpgConfig bench_config(int agents, int hidden, int threads = 1) {
   MaddpgConfig c;
+  c.threads = threads;
   c.agents = agents;
   c.obs_dim = 9 + 2 * (agents - 1);
   c.act_dim = 2;
@@ -38,7 +45,7 @@ ReplayBuffer random_replay(const MaddpgConfig& c, Rng& rng, int transitions) {
 }
 
 void BM_MaddpgUpdate(benchmark::State& state) {
-  const MaddpgConfig c = bench_config(state.range(0), state.range(1));
+  const MaddpgConfig c = bench_config(state.range(0), state.range(1), state.range(2));
   Rng rng(1);
   Maddpg maddpg(c, rng);
   const ReplayBuffer replay = random_replay(c, rng, 4096);
@@ -83,10 +90,31 @@ void BM_ActorInference(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// One job of 3 N = 9 empty tasks on a pool of 2: the synchronization cost of one update.
+void BM_WorkerPoolRun(benchmark::State& state) {
+  WorkerPool pool(2);
+  std::atomic<int> sink{0};
+  auto task = [&](int t, int) { sink.fetch_add(t, std::memory_order_relaxed); };
+  for (auto _ : state) pool.run(9, task);
+  benchmark::DoNotOptimize(sink.load());
+}
+
+// The alternative to a pool: a std::jthread started and joined per update.
+void BM_JthreadSpawnJoin(benchmark::State& state) {
+  std::atomic<int> sink{0};
+  for (auto _ : state) {
+    std::jthread helper([&] { sink.fetch_add(1, std::memory_order_relaxed); });
+  }
+  benchmark::DoNotOptimize(sink.load());
+}
+
 BENCHMARK(BM_MaddpgUpdate)
-    ->ArgsProduct({{3, 8, 16}, {64, 128}})
-    ->ArgNames({"agents", "hidden"})
+    ->ArgsProduct({{3, 8, 16}, {64, 128}, {1, 2}})
+    ->ArgNames({"agents", "hidden", "threads"})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkerPoolRun)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_JthreadSpawnJoin)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReplaySample)->Arg(3)->Arg(16)->ArgName("agents")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActorInference)
     ->ArgsProduct({{3, 16}, {64, 128}})

@@ -11,9 +11,6 @@
 namespace skyweave {
 
 void bench_maddpg_update(const MaddpgBench& o) {
-  // Eigen parallelizes products only when built with OpenMP, which this build is not: with two
-  // cores and matrices this small a second thread costs more than it brings (FACTS).
-  Eigen::setNbThreads(o.threads);
   learn::MaddpgConfig config;
   config.agents = o.agents;
   config.obs_dim = o.obs_dim;
@@ -21,6 +18,9 @@ void bench_maddpg_update(const MaddpgBench& o) {
   config.actor_hidden = {o.hidden, o.hidden};
   config.critic_hidden = {o.hidden, o.hidden};
   config.batch = o.batch;
+  // Threads across agents (Maddpg's worker pool); Eigen itself stays single-threaded, built
+  // without OpenMP.
+  config.threads = o.threads;
   config.replay_capacity = static_cast<std::size_t>(o.batch) * 4;
   Rng rng(2026);
   learn::Maddpg maddpg(config, rng);
@@ -39,7 +39,7 @@ void bench_maddpg_update(const MaddpgBench& o) {
   using Clock = std::chrono::steady_clock;
   nlohmann::ordered_json j{{"impl", "skyweave"}, {"agents", o.agents}, {"obs_dim", o.obs_dim},
                            {"act_dim", o.act_dim}, {"hidden", o.hidden}, {"batch", o.batch},
-                           {"threads", Eigen::nbThreads()}};
+                           {"threads", o.threads}};
   if (o.actor_infer) {
     const Eigen::VectorXf single = o1.head(o.obs_dim);
     const int runs = o.updates * 1000;

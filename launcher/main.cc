@@ -164,7 +164,9 @@ int main(int argc, char** argv) {
   maddpg_cmd->add_option("--hidden", maddpg_bench.hidden, "units of both hidden layers")
       ->check(CLI::PositiveNumber);
   maddpg_cmd->add_option("--batch", maddpg_bench.batch, "batch size")->check(CLI::PositiveNumber);
-  maddpg_cmd->add_option("--threads", maddpg_bench.threads, "Eigen threads")->check(CLI::PositiveNumber);
+  maddpg_cmd->add_option("--threads", maddpg_bench.threads,
+                         "worker threads of the update (learn.threads; results identical)")
+      ->check(CLI::PositiveNumber);
   maddpg_cmd->add_option("--updates", maddpg_bench.updates, "updates to time")
       ->check(CLI::PositiveNumber);
   maddpg_cmd->add_flag("--actor-infer", maddpg_bench.actor_infer,

@@ -1,6 +1,11 @@
-// The MADDPG update loop (eq. 15-18, see maddpg.h).
+// The MADDPG update loop (eq. 15-18, see maddpg.h). One update is 3 N tasks on the worker pool,
+// claimed in this order: the N target actions a'_j; the N critic TD steps, each waiting for all
+// target actions; the N actor steps with agent i's soft updates, each waiting for critic i.
+// Splitting an agent into its critic and its actor step (about equal in cost) lets two threads
+// share 3 agents evenly: c0 c2 a1 | c1 a0 a2.
 #include "common/learn/maddpg.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +25,10 @@ std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out) {
 
 Maddpg::Maddpg(MaddpgConfig config, Rng& init_rng) : config_(std::move(config)) {
   const MaddpgConfig& c = config_;
+  if (c.threads < 1) {
+    throw std::invalid_argument("Maddpg: threads must be >= 1 (got " + std::to_string(c.threads) +
+                                ")");
+  }
   if (c.agents <= 0 || c.obs_dim <= 0 || c.act_dim <= 0 || c.batch <= 0) {
     throw std::invalid_argument("Maddpg: agents, obs_dim, act_dim and batch must be > 0 (got " +
                                 std::to_string(c.agents) + ", " + std::to_string(c.obs_dim) + ", " +
@@ -35,11 +44,19 @@ Maddpg::Maddpg(MaddpgConfig config, Rng& init_rng) : config_(std::move(config)) 
     agents_.push_back(MaddpgAgent{actor, critic, actor, critic, actor_opt, critic_opt});
   }
   const MaddpgAgent& a0 = agents_.front();
-  actor_ws_ = a0.actor.make_workspace(c.batch);
-  critic_ws_ = a0.critic.make_workspace(c.batch);
+  // One update has 3 N tasks (maddpg.cc, run_task): more workers would only spin.
+  const int threads = std::min(c.threads, 3 * c.agents);
+  if (threads > 1) Eigen::initParallel();
+  workers_.resize(threads);
+  for (Worker& w : workers_) {
+    w.actor_ws = a0.actor.make_workspace(c.batch);
+    w.critic_ws = a0.critic.make_workspace(c.batch);
+    w.actor_grad.resize(a0.actor.num_params());
+    w.critic_grad.resize(a0.critic.num_params());
+  }
+  pool_ = WorkerPool(threads);
+  progress_ = Progress(c.agents);
   act_ws_ = a0.actor.make_workspace(1);
-  actor_grad_.resize(a0.actor.num_params());
-  critic_grad_.resize(a0.critic.num_params());
   critic_loss_.assign(c.agents, 0.0f);
   actor_loss_.assign(c.agents, 0.0f);
   resize_buffers(c.batch);
@@ -49,9 +66,12 @@ void Maddpg::resize_buffers(int batch) {
   const int cd = config_.critic_input_dim();
   critic_input_.resize(cd, batch);
   next_critic_input_.resize(cd, batch);
-  policy_input_.resize(cd, batch);
-  y_.resize(1, batch);
-  scratch_.dq.resize(1, batch);
+  for (Worker& w : workers_) {
+    w.policy_input.resize(cd, batch);
+    w.policy_input_update = 0;
+    w.y.resize(1, batch);
+    w.scratch.dq.resize(1, batch);
+  }
 }
 
 void Maddpg::update(const ReplayBatch& batch) {
@@ -62,38 +82,66 @@ void Maddpg::update(const ReplayBatch& batch) {
   }
   if (batch.size() != critic_input_.cols()) resize_buffers(batch.size());
 
+  ++updates_;
   critic_input_.topRows(no) = batch.obs;
   critic_input_.bottomRows(n * ad) = batch.act;
   next_critic_input_.topRows(no) = batch.next_obs;
-  // The target actions, once for all N TD targets.
-  for (int j = 0; j < n; ++j) {
-    next_critic_input_.middleRows(no + j * ad, ad) =
-        agents_[j].target_actor.forward(batch.next_obs.middleRows(j * od, od), actor_ws_);
-  }
-  policy_input_ = critic_input_;
+  progress_.targets_done.store(0, std::memory_order_relaxed);
+  for (int i = 0; i < n; ++i) progress_.critic_done[i].store(0, std::memory_order_relaxed);
+  auto task = [&](int t, int worker) { run_task(batch, t, workers_[worker]); };
+  pool_.run(3 * n, task);
+}
 
-  const float gamma = static_cast<float>(config_.gamma);
-  for (int i = 0; i < n; ++i) {
-    MaddpgAgent& agent = agents_[i];
+void Maddpg::run_task(const ReplayBatch& batch, int task, Worker& w) {
+  const int n = config_.agents, od = config_.obs_dim, ad = config_.act_dim;
+  const int no = n * od;
+  // Marks a task done on every way out, so that a throwing task cannot leave its dependents
+  // waiting (the pool rethrows the exception).
+  struct Done {
+    std::atomic<std::uint32_t>& flag;
+    std::uint32_t when;  // notify once the flag reaches this
+    ~Done() {
+      if (flag.fetch_add(1, std::memory_order_acq_rel) + 1 == when) flag.notify_all();
+    }
+  };
+  if (task < n) {
+    // The target action a'_j, once for all N TD targets.
+    const int j = task;
+    const Done done{progress_.targets_done, static_cast<std::uint32_t>(n)};
+    next_critic_input_.middleRows(no + j * ad, ad) =
+        agents_[j].target_actor.forward(batch.next_obs.middleRows(j * od, od), w.actor_ws);
+    return;
+  }
+  if (task < 2 * n) {
     // Eq. 17: critic TD step.
-    const auto& q_next = agent.target_critic.forward(next_critic_input_, critic_ws_);
-    td_target(batch.reward.row(i), batch.done, q_next, gamma, y_);
-    critic_loss_[i] = critic_td_gradient(agent.critic, critic_input_, y_, critic_ws_, scratch_,
-                                         critic_grad_.data());
-    agent.critic_opt.step(agent.critic.params(), critic_grad_.data());
-    // Eq. 18: actor step through the just-updated critic.
-    const int row = no + i * ad;
-    actor_loss_[i] =
-        actor_gradient(agent.actor, agent.critic, batch.obs.middleRows(i * od, od), policy_input_,
-                       row, actor_ws_, critic_ws_, scratch_, actor_grad_.data());
-    agent.actor_opt.step(agent.actor.params(), actor_grad_.data());
-    // The next agent's actor step sees agent i's replayed action again, as in MADDPG.
-    policy_input_.middleRows(row, ad) = batch.act.middleRows(i * ad, ad);
+    const int i = task - n;
+    MaddpgAgent& agent = agents_[i];
+    const Done done{progress_.critic_done[i], 1};
+    wait_until(progress_.targets_done, static_cast<std::uint32_t>(n));
+    const auto& q_next = agent.target_critic.forward(next_critic_input_, w.critic_ws);
+    td_target(batch.reward.row(i), batch.done, q_next, static_cast<float>(config_.gamma), w.y);
+    critic_loss_[i] = critic_td_gradient(agent.critic, critic_input_, w.y, w.critic_ws, w.scratch,
+                                         w.critic_grad.data());
+    agent.critic_opt.step(agent.critic.params(), w.critic_grad.data());
+    return;
   }
-  for (MaddpgAgent& agent : agents_) {
-    soft_update(agent.target_actor.params(), agent.actor.params(), config_.tau);
-    soft_update(agent.target_critic.params(), agent.critic.params(), config_.tau);
+  // Eq. 18: actor step through the just-updated critic, then the soft target updates.
+  const int i = task - 2 * n;
+  MaddpgAgent& agent = agents_[i];
+  wait_until(progress_.critic_done[i], 1);
+  if (w.policy_input_update != updates_) {
+    w.policy_input = critic_input_;
+    w.policy_input_update = updates_;
   }
+  const int row = no + i * ad;
+  actor_loss_[i] =
+      actor_gradient(agent.actor, agent.critic, batch.obs.middleRows(i * od, od), w.policy_input,
+                     row, w.actor_ws, w.critic_ws, w.scratch, w.actor_grad.data());
+  agent.actor_opt.step(agent.actor.params(), w.actor_grad.data());
+  // The next actor step on this worker sees agent i's replayed action again, as in MADDPG.
+  w.policy_input.middleRows(row, ad) = batch.act.middleRows(i * ad, ad);
+  soft_update(agent.target_actor.params(), agent.actor.params(), config_.tau);
+  soft_update(agent.target_critic.params(), agent.critic.params(), config_.tau);
 }
 
 const Eigen::VectorXf& Maddpg::act(int i, const Eigen::Ref<const Eigen::VectorXf>& obs) {

@@ -11,15 +11,24 @@
 // once per update and shared by all N critics' TD targets; the joint critic inputs are built once
 // and only agent i's action rows are swapped for the actor step; all buffers are members sized at
 // construction, so an update with the configured batch size allocates nothing.
+//
+// Threads (learn.threads): after the shared target actions, agent i's critic step, actor step and
+// soft updates touch only agent i's networks, so they run on a pool of `threads` workers, each
+// with workspaces of its own. Every agent's arithmetic is the same whichever worker runs it and
+// nothing is reduced across threads: the result is bit-identical for any thread count.
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "common/learn/adam.h"
 #include "common/learn/maddpg_grad.h"
 #include "common/learn/mlp.h"
 #include "common/learn/replay.h"
+#include "common/learn/worker_pool.h"
 #include "common/util/rng.h"
 
 namespace skyweave::learn {
@@ -39,6 +48,9 @@ struct MaddpgConfig {
   std::size_t warmup = 0;  // transitions before the first update; 0 means `batch`
   double noise_sigma = 0.1;
   double epsilon = 0.1;
+  // Worker threads of update(), the caller included (learn.threads); 1 = the calling thread only.
+  // More threads than 3 x agents (the tasks of one update) have nothing to do.
+  int threads = 1;
 
   std::size_t warmup_transitions() const { return warmup > 0 ? warmup : std::size_t(batch); }
   int critic_input_dim() const { return agents * (obs_dim + act_dim); }
@@ -78,21 +90,52 @@ class Maddpg {
   const std::vector<float>& actor_loss() const { return actor_loss_; }
 
  private:
+  // The scratch of one worker thread, sized for config_.batch; reused by the agents it runs.
+  struct Worker {
+    Mlp::Workspace actor_ws;
+    Mlp::Workspace critic_ws;
+    GradScratch<float> scratch;
+    Eigen::MatrixXf policy_input;  // [o; a] with agent i's rows replaced by pi_i(o_i)
+    Eigen::MatrixXf y;             // 1 x B TD targets
+    Eigen::VectorXf actor_grad;
+    Eigen::VectorXf critic_grad;
+    std::uint64_t policy_input_update = 0;  // the update whose [o; a] policy_input holds
+  };
+  // Completion flags of one update's tasks, for the tasks that depend on them. Copying makes
+  // fresh flags: they only mean something during an update.
+  struct Progress {
+    explicit Progress(int agents = 0)
+        : agents(agents), critic_done(std::make_unique<std::atomic<std::uint32_t>[]>(agents)) {}
+    Progress(const Progress& other) : Progress(other.agents) {}
+    Progress& operator=(const Progress& other) {
+      if (this != &other) *this = Progress(other.agents);
+      return *this;
+    }
+    Progress(Progress&& other) noexcept
+        : agents(other.agents), critic_done(std::move(other.critic_done)) {}
+    Progress& operator=(Progress&& other) noexcept {
+      agents = other.agents;
+      critic_done = std::move(other.critic_done);
+      return *this;
+    }
+
+    int agents;
+    std::atomic<std::uint32_t> targets_done{0};                 // target actions written
+    std::unique_ptr<std::atomic<std::uint32_t>[]> critic_done;  // 1 once critic i stepped
+  };
+
   void resize_buffers(int batch);
+  void run_task(const ReplayBatch& batch, int task, Worker& worker);
 
   MaddpgConfig config_;
   std::vector<MaddpgAgent> agents_;
-  // Scratch, sized for config_.batch; reused by every agent in turn.
-  Mlp::Workspace actor_ws_;
-  Mlp::Workspace critic_ws_;
+  std::vector<Worker> workers_;  // one per thread of pool_
+  WorkerPool pool_;
+  Progress progress_;
+  std::uint64_t updates_ = 0;
   Mlp::Workspace act_ws_;
-  GradScratch<float> scratch_;
   Eigen::MatrixXf critic_input_;       // [o; a] from the batch
   Eigen::MatrixXf next_critic_input_;  // [o'; a'], a'_j = pi'_j(o'_j)
-  Eigen::MatrixXf policy_input_;       // [o; a] with agent i's rows replaced by pi_i(o_i)
-  Eigen::MatrixXf y_;                  // 1 x B TD targets
-  Eigen::VectorXf actor_grad_;
-  Eigen::VectorXf critic_grad_;
   Eigen::VectorXf action_;
   std::vector<float> critic_loss_;
   std::vector<float> actor_loss_;

@@ -84,12 +84,12 @@ const typename MlpT<T>::Matrix& MlpT<T>::forward(const ConstInput& x, Workspace&
   for (int l = 0; l <= last; ++l) {
     Matrix& a = ws.activation[l];
     if (a.cols() != batch) a.resize(sizes_[l + 1], batch);
+    a.colwise() = bias(l);
     if (l == 0) {
-      a.noalias() = weight(0) * x;
+      a.noalias() += weight(0) * x;
     } else {
-      a.noalias() = weight(l) * ws.activation[l - 1];
+      a.noalias() += weight(l) * ws.activation[l - 1];
     }
-    a.colwise() += bias(l);
     if (l < last) {
       a = a.cwiseMax(T(0));
     } else if (output_ == Output::kTanh) {
@@ -126,7 +126,7 @@ void MlpT<T>::backward(const ConstInput& x, const ConstInput& dy, Workspace& ws,
     if (l > 0) {
       Matrix& below = ws.delta[l - 1];
       below.noalias() = weight(l).transpose() * delta;
-      below.array() *= (ws.activation[l - 1].array() > T(0)).template cast<T>();
+      below = (ws.activation[l - 1].array() > T(0)).select(below, T(0));
     } else if (rows.count > 0) {
       if (ws.input_grad.rows() != rows.count || ws.input_grad.cols() != batch) {
         ws.input_grad.resize(rows.count, batch);

@@ -41,6 +41,7 @@ learn::MaddpgConfig maddpg_config(const Config& c) {
   m.warmup = static_cast<std::size_t>(c.learn.warmup);
   m.noise_sigma = c.learn.noise_sigma;
   m.epsilon = c.learn.epsilon;
+  m.threads = c.learn.threads;
   return m;
 }
 
