@@ -6,21 +6,10 @@
 #include "common/learn/serialize.h"
 
 namespace skyweave {
-namespace {
-
-std::vector<int> sizes(int in, const std::vector<int>& hidden, int out) {
-  std::vector<int> s{in};
-  s.insert(s.end(), hidden.begin(), hidden.end());
-  s.push_back(out);
-  return s;
-}
-
-}  // namespace
-
 PolicyCopy::PolicyCopy(const learn::MaddpgConfig& shapes, bool with_critic)
-    : actor_(sizes(shapes.obs_dim, shapes.actor_hidden, shapes.act_dim), learn::Output::kTanh) {
+    : actor_(shapes.actor_sizes(), learn::Output::kTanh) {
   if (with_critic) {
-    critic_.emplace(sizes(shapes.critic_input_dim(), shapes.critic_hidden, 1), learn::Output::kLinear);
+    critic_.emplace(shapes.critic_sizes(), learn::Output::kLinear);
     critic_ws_ = critic_->make_workspace(1);
   }
   actor_ws_ = actor_.make_workspace(1);

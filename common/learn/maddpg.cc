@@ -23,6 +23,13 @@ std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out) {
 
 }  // namespace
 
+std::vector<int> MaddpgConfig::actor_sizes() const {
+  return layer_sizes(obs_dim, actor_hidden, act_dim);
+}
+std::vector<int> MaddpgConfig::critic_sizes() const {
+  return layer_sizes(critic_input_dim(), critic_hidden, 1);
+}
+
 Maddpg::Maddpg(MaddpgConfig config, Rng& init_rng) : config_(std::move(config)) {
   const MaddpgConfig& c = config_;
   if (c.threads < 1) {
@@ -35,8 +42,8 @@ Maddpg::Maddpg(MaddpgConfig config, Rng& init_rng) : config_(std::move(config)) 
                                 std::to_string(c.act_dim) + ", " + std::to_string(c.batch) + ")");
   }
   for (int i = 0; i < c.agents; ++i) {
-    Mlp actor(layer_sizes(c.obs_dim, c.actor_hidden, c.act_dim), Output::kTanh);
-    Mlp critic(layer_sizes(c.critic_input_dim(), c.critic_hidden, 1), Output::kLinear);
+    Mlp actor(c.actor_sizes(), Output::kTanh);
+    Mlp critic(c.critic_sizes(), Output::kLinear);
     actor.init_xavier(init_rng);
     critic.init_xavier(init_rng);
     Adam actor_opt(actor.num_params(), AdamConfig{.lr = c.actor_lr});

@@ -54,6 +54,9 @@ struct MaddpgConfig {
 
   std::size_t warmup_transitions() const { return warmup > 0 ? warmup : std::size_t(batch); }
   int critic_input_dim() const { return agents * (obs_dim + act_dim); }
+  // Layer widths {in, hidden..., out} of an actor and of a critic.
+  std::vector<int> actor_sizes() const;
+  std::vector<int> critic_sizes() const;
   ReplayShape replay_shape() const { return {agents, obs_dim, act_dim}; }
 };
 
