@@ -149,17 +149,7 @@ void EnvRole::on_deadline(TimeNs, Port& out) {
 void EnvRole::step(Port& out) {
   const int n = config_.scenario.uavs.count;
   const SlotId id = current();
-  if (learned_) {
-    // Joint-MADDPG: Phi(t) from the hops the actions chose (a missing action: the BS).
-    std::vector<int> chosen(n, kBaseStation);
-    for (int i = 0; i < n; ++i) {
-      if (actions_[i] && actions_[i]->hop() > 0) chosen[i] = actions_[i]->hop();
-    }
-    const FormationDecision d =
-        decide_learned(config_.scenario, env_.status_reports(), env_.state().formation, chosen);
-    formation_ = formation_update(d, run_id_, id.episode, id.slot);
-    checked_formation_ = d.formation;
-  }
+  if (learned_) form_from_actions();
   if (formation_) {
     env_.apply_formation(*checked_formation_);
     last_formation_ = *formation_;
@@ -179,25 +169,7 @@ void EnvRole::step(Port& out) {
   env_.step(actions);
   record_slot(env_.state(), changed, stats_);
 
-  const FormationScores scores = have_formation_ ? read_scores(last_formation_) : FormationScores{};
-  msg::Metrics rows;
-  rows.run_id() = run_id_;
-  rows.source() = "env";
-  rows.kind(msg::MetricsKind::SLOT);
-  rows.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
-  rows.slot(id.slot);
-  for (int i = 1; i <= n; ++i) {
-    msg::SlotRow row = slot_row(env_.state(), i, scores, sources[i - 1]);
-    if (const auto& a = actions_[i - 1]) {
-      row.actor_ax(a->actor_ax());
-      row.actor_ay(a->actor_ay());
-      row.bo_ax(a->bo_ax());
-      row.bo_ay(a->bo_ay());
-      row.q_actor(a->q_actor());
-      row.q_bo(a->q_bo());
-    }
-    rows.rows().push_back(row);
-  }
+  const msg::Metrics rows = slot_rows(id, sources);
   slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
   // Evaluation episodes stay out of slots.csv, whose episodes are episodes.csv's.
   const bool rows_wanted = !plan_.eval;
@@ -222,6 +194,43 @@ void EnvRole::step(Port& out) {
   if (++episode_ == schedule_.total()) return end_run(out);
   start_episode();
   begin_slot(out);
+}
+
+void EnvRole::form_from_actions() {
+  // Joint-MADDPG: Phi(t) from the hops the actions chose (a missing action: the BS).
+  const int n = config_.scenario.uavs.count;
+  const SlotId id = current();
+  std::vector<int> chosen(n, kBaseStation);
+  for (int i = 0; i < n; ++i) {
+    if (actions_[i] && actions_[i]->hop() > 0) chosen[i] = actions_[i]->hop();
+  }
+  const FormationDecision d =
+      decide_learned(config_.scenario, env_.status_reports(), env_.state().formation, chosen);
+  formation_ = formation_update(d, run_id_, id.episode, id.slot);
+  checked_formation_ = d.formation;
+}
+
+msg::Metrics EnvRole::slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources) const {
+  const FormationScores scores = have_formation_ ? read_scores(last_formation_) : FormationScores{};
+  msg::Metrics rows;
+  rows.run_id() = run_id_;
+  rows.source() = "env";
+  rows.kind(msg::MetricsKind::SLOT);
+  rows.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
+  rows.slot(id.slot);
+  for (int i = 1; i <= config_.scenario.uavs.count; ++i) {
+    msg::SlotRow row = slot_row(env_.state(), i, scores, sources[i - 1]);
+    if (const auto& a = actions_[i - 1]) {  // BO-MADDPG's candidates, for decisions.csv
+      row.actor_ax(a->actor_ax());
+      row.actor_ay(a->actor_ay());
+      row.bo_ax(a->bo_ax());
+      row.bo_ay(a->bo_ay());
+      row.q_actor(a->q_actor());
+      row.q_bo(a->q_bo());
+    }
+    rows.rows().push_back(row);
+  }
+  return rows;
 }
 
 void EnvRole::end_run(Port& out) {

@@ -49,6 +49,9 @@ class EnvRole final : public Role {
   void step(Port& out);
   void end_run(Port& out);
   void publish_observations(bool done, Port& out);
+  void form_from_actions();
+  // The slot's rows of slots.csv (and decisions.csv), with the formation scores in force.
+  msg::Metrics slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources) const;
   void start_episode();
   SlotId current() const { return {static_cast<std::uint32_t>(episode_), static_cast<std::uint32_t>(env_.state().slot)}; }
 
