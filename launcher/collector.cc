@@ -15,7 +15,12 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
       episodes_csv_(prepare(run, "episodes.csv", episodes_csv_header(config.scenario.uavs.count),
                             options_.resumed_after)),
       slots_csv_(prepare(run, "slots.csv", slots_csv_header(), options_.resumed_after)) {
-  if (options_.resumed_after < 0) run_.write_file("config.yaml", to_yaml(config_));
+  if (options_.resumed_after < 0) {
+    run_.write_file("config.yaml", to_yaml(config_));
+  } else {
+    // The summary of a resumed run covers the whole run, the episodes before the checkpoint too.
+    episodes_ = read_episode_rows((run.path() / "episodes.csv").string(), config_.scenario.uavs.count);
+  }
   if (config_.learn.eval_every > 0) {
     eval_csv_.emplace(prepare(run, "eval.csv", eval_csv_header(), options_.resumed_after));
   }
@@ -76,8 +81,7 @@ void Collector::on_episode(const msg::Metrics& m) {
   episodes_csv_.append(row);
   episodes_.push_back(e);
   if (progress_) {
-    const int before = std::max(options_.resumed_after, 0);
-    progress_->episode_done(before + static_cast<int>(episodes_.size()), slots_, e.reward_total());
+    progress_->episode_done(static_cast<int>(episodes_.size()), slots_, e.reward_total());
   }
 }
 

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
 #include <iterator>
+#include <sstream>
+#include <stdexcept>
 
 namespace skyweave {
 
@@ -23,6 +26,43 @@ void append_episode_row(const EpisodeStats& e, std::string& out) {
                  e.energy_j);
   if (e.completion_slot >= 0) fmt::format_to(it, "{}", e.completion_slot);
   fmt::format_to(it, ",{},{},{}\n", e.max_buffer_bits, e.formation_changes, e.outage_slots);
+}
+
+std::vector<EpisodeStats> read_episode_rows(const std::string& path, int uav_count) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<EpisodeStats> rows;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (number == 1 || line.empty()) continue;  // the header
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    if (line.back() == ',') f.emplace_back();  // an empty last field
+    const std::size_t n = static_cast<std::size_t>(uav_count);
+    if (f.size() != 2 + n + 8) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " +
+                               std::to_string(f.size()) + " fields, expected " +
+                               std::to_string(2 + n + 8));
+    }
+    try {
+      EpisodeStats e;
+      e.episode = std::stoi(f[0]);
+      for (std::size_t i = 0; i < n; ++i) e.reward_uav.push_back(std::stod(f[2 + i]));
+      e.sensed_bits = std::stoll(f[2 + n]);
+      e.delivered_bits = std::stoll(f[3 + n]);
+      e.remaining_bits = std::stoll(f[4 + n]);
+      e.energy_j = std::stod(f[5 + n]);
+      e.completion_slot = f[6 + n].empty() ? -1 : std::stoi(f[6 + n]);
+      e.max_buffer_bits = std::stoll(f[7 + n]);
+      e.formation_changes = std::stoi(f[8 + n]);
+      e.outage_slots = std::stoi(f[9 + n]);
+      rows.push_back(std::move(e));
+    } catch (const std::logic_error&) {  // std::stoi & co.: invalid_argument, out_of_range
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number in '" + line + "'");
+    }
+  }
+  return rows;
 }
 
 std::string eval_csv_header() {

@@ -26,6 +26,10 @@ struct SlotRecord {
 
 std::string episodes_csv_header(int uav_count);
 void append_episode_row(const EpisodeStats& e, std::string& out);
+// The rows of an episodes.csv (a resumed run's summary covers the episodes before it too); the
+// rewards come back at the CSV's 6 decimals, `slots` is not in the file (0). Throws
+// std::runtime_error naming FILE:LINE for a row that does not parse.
+std::vector<EpisodeStats> read_episode_rows(const std::string& path, int uav_count);
 
 // eval.csv (issue 4): one row per evaluation, the means over its `learn.eval_episodes` noise-free
 // episodes; `episode` = training episodes done before it; completion_slot empty unless every one

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <cstdlib>
 #include <thread>
 
@@ -83,6 +84,9 @@ TEST(LearningSwarm, KilledAfterACheckpointAndResumedEndsIdentical) {
   const auto resumed = run_skyweave("swarm --resume " + run.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   expect_same_files(dir / "whole", run);
+  // The resumed run's summary covers the whole run.
+  const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+  EXPECT_EQ(summary["episodes"], 6) << summary.dump();
 }
 
 }  // namespace
