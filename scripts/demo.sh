@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds the release build, trains BO-MADDPG on the
 # default scenario (configs/paper.yaml) as a local swarm of processes over Fast DDS for a short
-# budget (100 training episodes with a noise-free evaluation after every 5: about 2 minutes on
+# budget (100 training episodes with a noise-free evaluation after every 5: about a minute on
 # 2 cores), then draws the figures into the run directory's plots/. Extra arguments go to
 # `skyweave swarm`, e.g. scripts/demo.sh --episodes 100 --uavs 5.
 set -euo pipefail
