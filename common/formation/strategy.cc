@@ -8,7 +8,7 @@
 namespace skyweave {
 
 const std::vector<std::string>& formation_strategy_names() {
-  // Immutable after its first use; `learned` joins with the learning issue.
+  // Immutable after its first use. `learned` is not here: learned.h, from the actions' hops.
   static const std::vector<std::string> names = {"eda_nf", "non_coop", "buffer", "dynamic_nf"};
   return names;
 }

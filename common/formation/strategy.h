@@ -1,6 +1,6 @@
 // One interface for every network-formation strategy of SPEC section 4, chosen by name
 // (`formation.strategy`): eda_nf (paper Algorithm 1), non_coop, buffer, dynamic_nf. `learned`
-// (Joint-MADDPG) takes its hops from the actions and arrives with the learning issue.
+// (Joint-MADDPG) is not one of them: its hops come from the actions (learned.h, formed by the env).
 #pragma once
 
 #include <memory>
