@@ -44,10 +44,11 @@ void EnvRole::begin_slot(Port& out) {
   start.clock(config_.clock.mode == ClockMode::kLockstep ? msg::ClockMode::LOCKSTEP
                                                           : msg::ClockMode::REALTIME);
   start.run_end(false);
+  // The observations first: they start the slot's critical path (uav -> bs -> env); the slot
+  // start, which goes to every process, matters only in realtime and at the run's end.
+  publish_observations(false, out);
   start.sent_ns(static_cast<std::uint64_t>(out.now()));
   out.publish(start);
-
-  publish_observations(false, out);
   for (auto& a : actions_) a.reset();
   formation_.reset();
   checked_formation_.reset();
