@@ -27,7 +27,8 @@ struct ResumePlan {
 };
 
 // Reads DIR's files; `episodes` (from --episodes) overrides run.json's. Throws
-// std::runtime_error naming the missing or bad file, ConfigError for a bad config.yaml.
+// std::invalid_argument naming the missing or bad file (the launcher exits 2), ConfigError for a
+// bad config.yaml.
 ResumePlan plan_resume(const std::filesystem::path& dir, std::optional<int> episodes);
 
 // run.json: what --resume needs besides config.yaml.

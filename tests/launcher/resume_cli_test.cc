@@ -1,0 +1,57 @@
+// `skyweave sim --resume DIR`: what it refuses (exit 2, naming why) and that resuming a finished
+// run changes none of its files. The resume of a killed run is LearningSwarm's test.
+#include <gtest/gtest.h>
+
+#include "tests/launcher/cli_util.h"
+
+namespace skyweave {
+namespace {
+
+using testing::kPaper;
+using testing::read_file;
+using testing::run_skyweave;
+using testing::scratch;
+namespace fs = std::filesystem;
+
+const std::string kSmallTraining =
+    " --set episode.slots=20 --set learn.batch=8 --set learn.actor_hidden=[8] "
+    "--set learn.critic_hidden=[8] --set learn.checkpoint_every=1 --algo layered --eval-every 1";
+
+TEST(ResumeCli, AScriptedRunHasNothingToResume) {
+  const fs::path dir = scratch("resume-scripted");
+  ASSERT_EQ(run_skyweave("sim --config " + kPaper + " --episodes 1 --set episode.slots=10 --out " +
+                         (dir / "run").string()).exit_code, 0);
+  const auto r = run_skyweave("sim --resume " + (dir / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("learn.algo none does not train: nothing to resume"), std::string::npos)
+      << r.output;
+}
+
+TEST(ResumeCli, AMissingCheckpointIsNamed) {
+  const fs::path dir = scratch("resume-no-checkpoint");
+  ASSERT_EQ(run_skyweave("sim --config " + kPaper + " --episodes 2" + kSmallTraining + " --out " +
+                         (dir / "run").string()).exit_code, 0);
+  fs::remove(dir / "run" / "checkpoints" / "checkpoint.bin");
+  const auto r = run_skyweave("sim --resume " + (dir / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.bin"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("nothing to resume from"), std::string::npos) << r.output;
+}
+
+TEST(ResumeCli, ResumingAFinishedRunChangesNothing) {
+  const fs::path dir = scratch("resume-finished");
+  const fs::path run = dir / "run";
+  ASSERT_EQ(run_skyweave("sim --config " + kPaper + " --episodes 3" + kSmallTraining + " --out " +
+                         run.string()).exit_code, 0);
+  const std::string episodes = read_file(run / "episodes.csv"), evals = read_file(run / "eval.csv"),
+                    checkpoint = read_file(run / "checkpoints" / "checkpoint.bin");
+  ASSERT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 3);
+  const auto r = run_skyweave("sim --resume " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_file(run / "episodes.csv"), episodes);
+  EXPECT_EQ(read_file(run / "eval.csv"), evals);
+  EXPECT_EQ(read_file(run / "checkpoints" / "checkpoint.bin"), checkpoint);
+}
+
+}  // namespace
+}  // namespace skyweave
