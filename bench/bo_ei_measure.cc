@@ -17,15 +17,10 @@
 #include "common/bo/expected_improvement.h"
 #include "common/bo/gp.h"
 #include "common/util/rng.h"
+#include "tests/bo/ei_cases.h"
 
 namespace skyweave::bo {
 namespace {
-
-struct Case {
-  GaussianProcess gp;
-  Disk disk;
-  Box box;
-};
 
 const Box kArea{-1.0, 1.0, -1.0, 1.0};
 
@@ -52,23 +47,6 @@ Case paper_case(Rng& rng) {
   return {GaussianProcess(GpParams{1.0, 1e-4}, x, y), Disk{centre, reach}, kArea};
 }
 
-Case hard_case(Rng& rng) {
-  Disk disk;
-  disk.radius = rng.uniform() < 0.5 ? rng.uniform(0.01, 0.1) : rng.uniform(0.1, 1.0);
-  disk.centre = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
-  if (rng.uniform() < 0.1) disk.centre.x() = 1.0;
-  const int n = 1 + static_cast<int>(rng.below(20));
-  Points x(n, 2);
-  Eigen::VectorXd y(n);
-  const Eigen::Vector2d peak(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-  for (int i = 0; i < n; ++i) {
-    x.row(i) =
-        kArea.clamp(disk.centre + 1.5 * disk.radius * Eigen::Vector2d(rng.normal(), rng.normal()))
-            .transpose();
-    y(i) = 3.0 * std::exp(-(x.row(i).transpose() - peak).squaredNorm() / 0.2) + 0.1 * rng.normal();
-  }
-  return {GaussianProcess(GpParams{rng.uniform(0.05, 1.0), 1e-4}, x, y), disk, kArea};
-}
 
 // Best EI on a 201 x 201 grid over the disk's bounding box, points outside F dropped.
 double grid_best(const Case& c) {
@@ -143,7 +121,7 @@ int main(int argc, char** argv) {
   skyweave::Rng rng(1);
   std::vector<Case> paper, hard;
   for (int i = 0; i < count; ++i) paper.push_back(paper_case(rng));
-  for (int i = 0; i < count; ++i) hard.push_back(hard_case(rng));
+  for (int i = 0; i < count; ++i) hard.push_back(random_case(rng));
   std::vector<double> paper_grid, hard_grid;
   for (const Case& c : paper) paper_grid.push_back(grid_best(c));
   for (const Case& c : hard) hard_grid.push_back(grid_best(c));

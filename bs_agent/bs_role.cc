@@ -15,10 +15,7 @@ BsRole::BsRole(const Config& config, std::string run_id, int episodes, Checkpoin
     trainer_.emplace(config, episodes);
     if (!resume.empty()) {
       trainer_->restore(resume, "resume checkpoint");
-      first_ = {static_cast<std::uint32_t>(
-                    Trainer::start_of(resume, EpisodeSchedule(episodes, config.learn), "resume checkpoint")
-                        .episode),
-                0};
+      first_ = {static_cast<std::uint32_t>(trainer_->start().episode), 0};
     }
   }
 }

@@ -7,17 +7,34 @@
 #include "common/learn/serialize.h"
 
 namespace skyweave {
+namespace {
+
+// Every agent's networks, Xavier-initialized from the run's init stream (learning.h).
+learn::Maddpg initial_networks(const learn::MaddpgConfig& shapes, std::uint64_t seed) {
+  Rng rng = network_init_rng(seed);
+  return learn::Maddpg(shapes, rng);
+}
+
+}  // namespace
 
 Trainer::Trainer(const Config& config, int episodes)
     : config_(config),
       schedule_(episodes, config.learn),
       shapes_(maddpg_config(config)),
-      init_rng_(network_init_rng(config.scenario.seed)),
-      maddpg_(shapes_, init_rng_),
+      maddpg_(initial_networks(shapes_, config.scenario.seed)),
       replay_(shapes_.replay_shape(), shapes_.replay_capacity),
       batch_(replay_.make_batch(shapes_.batch)),
       replay_rng_(replay_rng(config.scenario.seed)),
-      next_{static_cast<std::uint32_t>(schedule_.wire_of_train(0)), 0} {}
+      next_(next_training_slot()),
+      obs_(shapes_.agents * shapes_.obs_dim),
+      act_(shapes_.agents * shapes_.act_dim),
+      reward_(shapes_.agents),
+      next_obs_(shapes_.agents * shapes_.obs_dim) {}
+
+SlotId Trainer::next_training_slot() const {
+  return {static_cast<std::uint32_t>(schedule_.wire_of_train(train_episodes_)), 0};
+}
+
 
 std::optional<std::string> Trainer::accept(const msg::Experience& e) {
   const int n = shapes_.agents;
@@ -38,10 +55,9 @@ std::optional<std::string> Trainer::accept(const msg::Experience& e) {
   // before the BS has joined every slot up to it.
   const SlotId id{e.episode(), e.slot()};
   if (id < next_) return "stale_slot";
+  if (id.episode != next_.episode) return "future_slot";
   const std::uint32_t ahead = id.slot - next_.slot;
-  if (id.episode != next_.episode || ahead >= static_cast<std::uint32_t>(config_.learn.sync_every)) {
-    return "future_slot";
-  }
+  if (ahead >= static_cast<std::uint32_t>(config_.learn.sync_every)) return "future_slot";
   if (window_.size() <= ahead) window_.resize(ahead + 1);
   auto& slot = window_[ahead];
   slot.resize(n);
@@ -62,18 +78,17 @@ bool Trainer::ready() const {
 
 Trainer::Step Trainer::step() {
   const int n = shapes_.agents, od = shapes_.obs_dim, ad = shapes_.act_dim;
-  Eigen::VectorXf obs(n * od), act(n * ad), reward(n), next_obs(n * od);
   bool done = false;
   for (int i = 0; i < n; ++i) {
     const msg::Experience& e = *window_.front()[i];
-    obs.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.obs().data(), od);
-    act.segment(i * ad, ad) = Eigen::Map<const Eigen::VectorXf>(e.action().data(), ad);
-    reward(i) = e.reward();
-    next_obs.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.next_obs().data(), od);
+    obs_.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.obs().data(), od);
+    act_.segment(i * ad, ad) = Eigen::Map<const Eigen::VectorXf>(e.action().data(), ad);
+    reward_(i) = e.reward();
+    next_obs_.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.next_obs().data(), od);
     done = done || e.done();
   }
-  window_.erase(window_.begin());
-  replay_.add(obs, act, reward, next_obs, done);
+  window_.pop_front();
+  replay_.add(obs_, act_, reward_, next_obs_, done);
   if (replay_.size() >= shapes_.warmup_transitions()) {
     replay_.sample(replay_rng_, batch_);
     maddpg_.update(batch_);
@@ -86,7 +101,7 @@ Trainer::Step Trainer::step() {
     // No report may be ahead of an episode's end: a UAV acts in the next episode only with the
     // policy of this sync.
     window_.clear();
-    next_ = {static_cast<std::uint32_t>(schedule_.wire_of_train(train_episodes_)), 0};
+    next_ = next_training_slot();
     result.episode_end = true;
   } else {
     ++next_.slot;
@@ -122,36 +137,53 @@ std::vector<std::uint8_t> Trainer::checkpoint() const {
 }
 
 namespace {
+
+// The checkpoint payload's head: train_slot, version, updates (u64), train_episodes (u32).
 constexpr std::size_t kCounters = 8 + 8 + 8 + 4;
+
+struct Counters {
+  std::uint64_t train_slot, version, updates;
+  int train_episodes;
+};
+
+Counters read_counters(std::span<const std::uint8_t> payload, const std::string& what) {
+  if (payload.size() < kCounters) throw std::runtime_error(what + ": truncated counters");
+  learn::ByteReader r(payload.first(kCounters), what);
+  Counters c{};
+  c.train_slot = r.get_u64();
+  c.version = r.get_u64();
+  c.updates = r.get_u64();
+  c.train_episodes = static_cast<int>(r.get_u32());
+  return c;
+}
+
+// The episode after the last trained one: the evaluations due after it, if any, come first.
+StartPoint start_after(int train_episodes, std::uint64_t train_slot, const EpisodeSchedule& s) {
+  return {train_episodes == 0 ? 0 : s.wire_of_train(train_episodes - 1) + 1, train_slot,
+          train_episodes};
+}
+
 }  // namespace
+
+StartPoint Trainer::start() const { return start_after(train_episodes_, train_slot_, schedule_); }
 
 StartPoint Trainer::start_of(std::span<const std::uint8_t> payload, const EpisodeSchedule& schedule,
                              const std::string& what) {
-  if (payload.size() < kCounters) throw std::runtime_error(what + ": truncated counters");
-  learn::ByteReader r(payload.first(kCounters), what);
-  StartPoint start;
-  start.train_slot = r.get_u64();
-  r.get_u64();
-  r.get_u64();
-  const int done = static_cast<int>(r.get_u32());
-  start.train_episodes = done;
-  // The episode after the last trained one: the evaluations due after it, if any, come first.
-  start.episode = done == 0 ? 0 : schedule.wire_of_train(done - 1) + 1;
-  return start;
+  const Counters c = read_counters(payload, what);
+  return start_after(c.train_episodes, c.train_slot, schedule);
 }
 
 void Trainer::restore(std::span<const std::uint8_t> payload, const std::string& what) {
-  if (payload.size() < kCounters) throw std::runtime_error(what + ": truncated counters");
-  learn::ByteReader r(payload.first(kCounters), what);
-  train_slot_ = r.get_u64();
-  version_ = r.get_u64();
-  updates_ = r.get_u64();
-  train_episodes_ = static_cast<int>(r.get_u32());
+  const Counters c = read_counters(payload, what);
+  train_slot_ = c.train_slot;
+  version_ = c.version;
+  updates_ = c.updates;
+  train_episodes_ = c.train_episodes;
   Rng rngs[] = {replay_rng_};
   learn::decode_checkpoint(payload.subspan(kCounters), what, maddpg_, replay_, rngs);
   replay_rng_ = rngs[0];
   window_.clear();
-  next_ = {static_cast<std::uint32_t>(schedule_.wire_of_train(train_episodes_)), 0};
+  next_ = next_training_slot();
 }
 
 }  // namespace skyweave

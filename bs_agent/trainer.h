@@ -12,7 +12,9 @@
 // payload, so a run resumed at an episode boundary continues bit for bit.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <span>
 #include <string>
@@ -58,7 +60,9 @@ class Trainer {
   SlotId next() const { return next_; }
 
   std::vector<std::uint8_t> checkpoint() const;
-  // Where a run resumed from this payload starts (its counters alone; throws like restore).
+  // Where a run resumed from this trainer's state starts.
+  StartPoint start() const;
+  // The same from a payload's counters alone (throws like restore).
   static StartPoint start_of(std::span<const std::uint8_t> payload, const EpisodeSchedule& schedule,
                              const std::string& what);
   // Throws std::runtime_error naming `what` when the payload does not fit this configuration.
@@ -68,7 +72,6 @@ class Trainer {
   const Config& config_;
   EpisodeSchedule schedule_;
   learn::MaddpgConfig shapes_;
-  Rng init_rng_;
   learn::Maddpg maddpg_;
   learn::ReplayBuffer replay_;
   learn::ReplayBatch batch_;
@@ -79,7 +82,11 @@ class Trainer {
   int train_episodes_ = 0;
   SlotId next_{};
   // Reports of the slots from next_ on, by slot offset from next_.slot, index i-1.
-  std::vector<std::vector<std::optional<msg::Experience>>> window_;
+  std::deque<std::vector<std::optional<msg::Experience>>> window_;
+  // The joint transition step() builds, sized once.
+  Eigen::VectorXf obs_, act_, reward_, next_obs_;
+
+  SlotId next_training_slot() const;  // slot 0 of the next training episode
 };
 
 }  // namespace skyweave
