@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "common/io/run_directory.h"
-#include "common/protocol/learning.h"
+#include "common/protocol/topic_use.h"
 #include "common/transport/topology.h"
 #include "launcher/collector.h"
 #include "launcher/supervisor.h"
@@ -15,7 +15,7 @@ DdsOptions launcher_dds_options(const Config& config, const std::string& run_id,
   DdsOptions dds;
   dds.run_id = run_id;
   dds.self = "launcher";
-  dds.topology = swarm_topology(config.scenario.uavs.count, learning_topics(config));
+  dds.topology = swarm_topology(config.scenario.uavs.count, topic_use(config));
   dds.dds = config.dds;
   dds.profile_file = dds_profile;
   dds.stall_s = config.clock.stall_s;

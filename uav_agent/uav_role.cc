@@ -46,7 +46,9 @@ UavRole::UavRole(const Config& config, std::string run_id, int id, const std::st
 std::string UavRole::name() const { return uav_name(id_); }
 
 TopicSet UavRole::subscriptions() const {
-  TopicSet s = topic_bit(Topic::kSlot) | topic_bit(Topic::kObservation) | topic_bit(Topic::kFormation);
+  TopicSet s = topic_bit(Topic::kSlot) | topic_bit(Topic::kObservation);
+  // The formation only routes the emulated report delays (report_delay_ms).
+  if (config_.latency.emulated()) s |= topic_bit(Topic::kFormation);
   if (config_.learn.learns()) s |= topic_bit(Topic::kPolicy);
   if (config_.learn.algo == Algo::kBoMaddpg) s |= topic_bit(Topic::kProposal);
   return s;
@@ -341,7 +343,7 @@ void UavRole::on_proposal(const msg::Proposal& p, Port& out) {
 
 double UavRole::report_delay_ms() {
   const LatencyConfig& l = config_.latency;
-  if (l.u2b_ms == 0.0 && l.u2u_ms == 0.0 && l.jitter_ms == 0.0) return 0.0;
+  if (!l.emulated()) return 0.0;
   // Relay hops of this UAV's path to the BS in the newest formation (bounded by N: a path from a
   // malformed sample cannot loop forever).
   int relays = 0;

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "common/protocol/learning.h"
+#include "common/protocol/topic_use.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/topology.h"
 
@@ -48,7 +48,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     DdsOptions options;
     options.run_id = a.run_id;
     options.self = role->name();
-    options.topology = swarm_topology(config.scenario.uavs.count, learning_topics(config));
+    options.topology = swarm_topology(config.scenario.uavs.count, topic_use(config));
     options.dds = config.dds;
     options.profile_file = a.dds_profile;
     options.stall_s = config.clock.stall_s;

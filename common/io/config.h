@@ -32,6 +32,8 @@ struct LatencyConfig {
   double u2b_ms = 0.0;
   double u2u_ms = 0.0;
   double jitter_ms = 0.0;
+  // Whether the DDS adapter delays the reports at all.
+  bool emulated() const { return u2b_ms != 0.0 || u2u_ms != 0.0 || jitter_ms != 0.0; }
 };
 
 struct DdsConfig {

@@ -17,10 +17,6 @@ std::uint64_t stream_id(std::uint64_t kind, int uav, int wire_episode) {
 
 }  // namespace
 
-LearningTopics learning_topics(const Config& c) {
-  return {c.learn.algo == Algo::kBoMaddpg, c.learn.learns()};
-}
-
 int action_dim(const Config& c) {
   return c.learn.algo == Algo::kJoint ? 2 + c.scenario.uavs.count + 1 : 2;
 }

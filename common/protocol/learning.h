@@ -10,13 +10,9 @@
 #include "common/bo/bo_planner.h"
 #include "common/io/config.h"
 #include "common/learn/maddpg.h"
-#include "common/transport/topology.h"
 #include "common/util/rng.h"
 
 namespace skyweave {
-
-// The learning topics the run's algorithm uses (topology.h).
-LearningTopics learning_topics(const Config& c);
 
 // 2 (a_x, a_y), plus N + 1 next-hop scores for Joint-MADDPG.
 int action_dim(const Config& c);

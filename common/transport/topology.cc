@@ -1,13 +1,17 @@
 #include "common/transport/topology.h"
 
+#include <algorithm>
+#include <variant>
+
 namespace skyweave {
 
-std::vector<Participant> swarm_topology(int uavs, const LearningTopics& learning) {
+std::vector<Participant> swarm_topology(int uavs, const TopicUse& use) {
   const TopicSet ready = topic_bit(Topic::kReady), metrics = topic_bit(Topic::kMetrics);
   // Topics a run does not use get no endpoint: they would cost discovery and matching for nothing.
-  const TopicSet proposal = learning.proposals ? topic_bit(Topic::kProposal) : 0;
-  const TopicSet experience = learning.training ? topic_bit(Topic::kExperience) : 0;
-  const TopicSet policy = learning.training ? topic_bit(Topic::kPolicy) : 0;
+  const TopicSet proposal = use.proposals ? topic_bit(Topic::kProposal) : 0;
+  const TopicSet experience = use.training ? topic_bit(Topic::kExperience) : 0;
+  const TopicSet policy = use.training ? topic_bit(Topic::kPolicy) : 0;
+  const TopicSet formation = use.formation_to_uavs ? topic_bit(Topic::kFormation) : 0;
   std::vector<Participant> all;
   all.push_back({"env",
                  topic_bit(Topic::kSlot) | topic_bit(Topic::kObservation) | metrics | ready,
@@ -18,10 +22,11 @@ std::vector<Participant> swarm_topology(int uavs, const LearningTopics& learning
     all.push_back({uav_name(id),
                    topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) | proposal |
                        experience | metrics | ready,
-                   topic_bit(Topic::kSlot) | topic_bit(Topic::kObservation) |
-                       topic_bit(Topic::kFormation) | policy | proposal | ready});
+                   topic_bit(Topic::kSlot) | topic_bit(Topic::kObservation) | formation | policy |
+                       proposal | ready,
+                   id});
   }
-  all.push_back({"launcher", ready, topic_bit(Topic::kSlot) | metrics | ready});
+  all.push_back({"launcher", ready, metrics | ready});
   return all;
 }
 
@@ -41,6 +46,43 @@ int expected_writers(const std::vector<Participant>& all, const std::string& sel
 }
 int expected_readers(const std::vector<Participant>& all, const std::string& self, Topic t) {
   return count(all, self, t, false);
+}
+
+int addressee(const Message& m) {
+  return std::visit(
+      [](const auto& sample) -> int {
+        using T = std::decay_t<decltype(sample)>;
+        if constexpr (std::is_same_v<T, msg::Observation> || std::is_same_v<T, msg::Policy>) {
+          return sample.uav();
+        } else {
+          return 0;
+        }
+      },
+      m);
+}
+
+std::string read_partition(const Participant& reader, Topic t) {
+  return addressed(t) && reader.uav > 0 ? uav_name(reader.uav) : std::string();
+}
+
+std::vector<Route> write_routes(const std::vector<Participant>& all, const std::string& self,
+                                Topic t) {
+  const auto me = std::find_if(all.begin(), all.end(),
+                               [&](const Participant& p) { return p.name == self; });
+  if (me == all.end() || !(me->publishes & topic_bit(t))) return {};
+  if (!addressed(t)) return {Route{"", expected_readers(all, self, t), 0}};
+  std::vector<Route> routes;
+  int everything = 0;  // readers outside any UAV partition (a test's own participants)
+  for (const auto& p : all) {
+    if (p.name == self || !(p.subscribes & topic_bit(t))) continue;
+    if (p.uav > 0) {
+      routes.push_back({read_partition(p, t), 1, p.uav});
+    } else {
+      ++everything;
+    }
+  }
+  if (everything > 0 || routes.empty()) routes.push_back({"", everything, 0});
+  return routes;
 }
 
 }  // namespace skyweave

@@ -1,6 +1,6 @@
 // Who publishes and who subscribes what in a run (SPEC section 6). The DDS adapter derives from it
-// how many peers each endpoint must match before a process may declare itself ready, and the
-// launcher which processes to expect.
+// how many peers each endpoint must match before a process may declare itself ready, through which
+// partitions it writes, and the launcher which processes to expect.
 #pragma once
 
 #include <string>
@@ -14,21 +14,44 @@ struct Participant {
   std::string name;        // "env", "bs", "uav 3", "launcher"
   TopicSet publishes = 0;
   TopicSet subscribes = 0;
+  int uav = 0;             // 1..N for "uav N": reads the addressed topics in a partition of its own
 };
 
-// Which learning topics a run uses (learn.algo): proposals for BO-MADDPG, experience and policy
-// whenever the BS trains.
-struct LearningTopics {
+// Which optional topics a run uses: proposals for BO-MADDPG, experience and policy whenever the BS
+// trains, the formation at the UAVs only when they route emulated report delays by it.
+struct TopicUse {
   bool proposals = false;
   bool training = false;
+  bool formation_to_uavs = true;
 };
 
 // env, bs, uav 1..N, launcher, in that order.
-std::vector<Participant> swarm_topology(int uavs, const LearningTopics& learning = {});
+std::vector<Participant> swarm_topology(int uavs, const TopicUse& use = {});
 
 // How many participants other than `self` publish / subscribe `t`.
 int expected_writers(const std::vector<Participant>& all, const std::string& self, Topic t);
 int expected_readers(const std::vector<Participant>& all, const std::string& self, Topic t);
+
+// Observations and policies are keyed by the UAV they are for and read by that UAV only. Each UAV
+// reads them in a partition of its own and the publisher writes each sample into its addressee's
+// partition: a sample crosses to one process instead of N (N^2 deliveries per slot otherwise).
+constexpr TopicSet kAddressedTopics = topic_bit(Topic::kObservation) | topic_bit(Topic::kPolicy);
+inline bool addressed(Topic t) { return (kAddressedTopics & topic_bit(t)) != 0; }
+// The UAV a sample of an addressed topic is for (its key); 0 for any other sample.
+int addressee(const Message& m);
+// "" (the default partition) for everything but a UAV's addressed topics.
+std::string read_partition(const Participant& reader, Topic t);
+
+// One writer of `self` for `t`: the partition it writes into, the readers it must match there and
+// the UAV whose samples it carries (0: every sample of the topic).
+struct Route {
+  std::string partition;
+  int readers = 0;
+  int uav = 0;
+};
+// Empty unless `self` publishes `t`.
+std::vector<Route> write_routes(const std::vector<Participant>& all, const std::string& self,
+                                Topic t);
 
 inline std::string uav_name(int id) { return "uav " + std::to_string(id); }
 

@@ -118,20 +118,6 @@ TEST(LearningShapes, MaddpgConfigCarriesTheLearnKeys) {
   EXPECT_EQ(m.warmup_transitions(), 100U);
 }
 
-TEST(LearningTopicsOf, ProposalsOnlyForBoMaddpgTrainingWheneverTheBsLearns) {
-  struct Case {
-    const char* algo;
-    bool proposals, training;
-  };
-  for (const Case& c : {Case{"none", false, false}, Case{"bo", false, false},
-                        Case{"layered", false, true}, Case{"joint", false, true},
-                        Case{"bo_maddpg", true, true}}) {
-    const LearningTopics t = learning_topics(config(std::string("learn:\n  algo: ") + c.algo + "\n"));
-    EXPECT_EQ(t.proposals, c.proposals) << c.algo;
-    EXPECT_EQ(t.training, c.training) << c.algo;
-  }
-}
-
 TEST(LearningRngs, StreamsAreReproducibleAndDistinct) {
   Rng a = exploration_rng(7, 1, 3), b = exploration_rng(7, 1, 3);
   Rng other_uav = exploration_rng(7, 2, 3), other_episode = exploration_rng(7, 1, 4);

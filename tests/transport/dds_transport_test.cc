@@ -18,6 +18,7 @@
 #include "common/transport/dds/dds_session.h"
 #include "common/transport/dds/delay_queue.h"
 #include "common/transport/dds/intraprocess.h"
+#include "common/transport/dds/outlets.h"
 #include "common/transport/dds/pingpong.h"
 
 namespace skyweave {
@@ -302,6 +303,57 @@ TEST(DdsSession, LargePolicyArrivesOverUdp) {
   // slot (uint64, aligned) 8 -> 32; actor 4 + 4 * 262144 -> 1048612; critic length 4 -> 1048616;
   // plus the 4-byte encapsulation header = 1048620.
   EXPECT_EQ(bs.serialized_size(Message(policy)), 1048620u);
+}
+
+// Addressed topics: the env's observation for UAV i must reach UAV i's participant and no other.
+TEST(DdsOutlets, AnObservationReachesOnlyItsAddressee) {
+  DdsConfig config;
+  config.domain = 100 + getpid() % 100;
+  const TopicSet obs = topic_bit(Topic::kObservation);
+  const std::vector<Participant> all = {{"env", obs, 0}, {"uav 1", 0, obs, 1}, {"uav 2", 0, obs, 2}};
+  std::mutex mutex;
+  std::condition_variable arrived;
+  std::vector<std::vector<int>> got(3);  // per reading UAV: the addressees of what it took
+  std::vector<int> markers(3, 0);
+  dds::DdsSession env(config, "", "skyweave test env", "");
+  std::vector<std::unique_ptr<dds::DdsSession>> uavs;
+  for (int id = 1; id <= 2; ++id) {
+    uavs.push_back(std::make_unique<dds::DdsSession>(config, "", "skyweave test uav", ""));
+    uavs.back()->add_reader(
+        Topic::kObservation, topic_name(Topic::kObservation),
+        [&, id](Message&& m) {
+          std::lock_guard lock(mutex);
+          const auto& o = std::get<msg::Observation>(m);
+          got[id].push_back(o.uav());
+          markers[id] += o.slot() == 1 ? 1 : 0;
+          arrived.notify_one();
+        },
+        read_partition(all[id], Topic::kObservation));
+  }
+  const dds::Outlets outlets(env, all, "env");
+  ASSERT_EQ(outlets.of(Topic::kObservation).size(), 2U);
+  const auto give_up = Clock::now() + std::chrono::seconds(10);
+  for (const auto& o : outlets.of(Topic::kObservation)) {
+    while (env.matched_readers(o.writer) < 1 && Clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(env.matched_readers(o.writer), 1) << o.route.partition;
+  }
+  // Then one marker (slot 1) per UAV: each writer is reliable and in order, so once both markers
+  // are in, anything a writer carried before them is in too.
+  for (auto [uav, slot] : {std::pair{1, 0}, {2, 0}, {2, 0}, {1, 1}, {2, 1}}) {
+    msg::Observation o;
+    o.run_id("routes");
+    o.uav(static_cast<std::uint16_t>(uav));
+    o.slot(static_cast<std::uint32_t>(slot));
+    outlets.write(Message(o));
+  }
+  std::unique_lock lock(mutex);
+  ASSERT_TRUE(arrived.wait_for(lock, std::chrono::seconds(10), [&] {
+    return markers[1] == 1 && markers[2] == 1;
+  }));
+  EXPECT_EQ(got[1], (std::vector<int>{1, 1}));
+  EXPECT_EQ(got[2], (std::vector<int>{2, 2, 2}));
 }
 
 TEST(DdsPingPong, MeasuresRoundTrips) {

@@ -5,11 +5,13 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
@@ -54,8 +56,9 @@ struct Reader {
 struct DdsSession::Impl {
   DdsConfig dds;
   fdds::DomainParticipant* participant = nullptr;
-  fdds::Publisher* publisher = nullptr;
-  fdds::Subscriber* subscriber = nullptr;
+  // One publisher and one subscriber per partition, "" (the default partition) made first.
+  std::map<std::string, fdds::Publisher*> publishers;
+  std::map<std::string, fdds::Subscriber*> subscribers;
   std::array<fdds::TypeSupport, kTopicCount> types;
   std::array<bool, kTopicCount> registered{};
   std::map<std::string, fdds::Topic*> topics;
@@ -77,6 +80,34 @@ struct DdsSession::Impl {
       if (it->second == nullptr) {
         topics.erase(it);
         throw std::runtime_error("dds: cannot create topic " + name);
+      }
+    }
+    return it->second;
+  }
+
+  fdds::Publisher* publisher(const std::string& partition) {
+    auto [it, fresh] = publishers.try_emplace(partition, nullptr);
+    if (fresh) {
+      fdds::PublisherQos qos = participant->get_default_publisher_qos();
+      if (!partition.empty()) qos.partition().push_back(partition.c_str());
+      it->second = participant->create_publisher(qos);
+      if (it->second == nullptr) {
+        publishers.erase(it);
+        throw std::runtime_error("dds: cannot create a publisher for partition '" + partition + "'");
+      }
+    }
+    return it->second;
+  }
+
+  fdds::Subscriber* subscriber(const std::string& partition) {
+    auto [it, fresh] = subscribers.try_emplace(partition, nullptr);
+    if (fresh) {
+      fdds::SubscriberQos qos = participant->get_default_subscriber_qos();
+      if (!partition.empty()) qos.partition().push_back(partition.c_str());
+      it->second = participant->create_subscriber(qos);
+      if (it->second == nullptr) {
+        subscribers.erase(it);
+        throw std::runtime_error("dds: cannot create a subscriber for partition '" + partition + "'");
       }
     }
     return it->second;
@@ -113,11 +144,8 @@ DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
   }
   // From here on the destructor does not run if we throw: clean up by hand.
   try {
-    impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
-      throw std::runtime_error("dds: cannot create publisher/subscriber");
-    }
+    impl_->publisher("");
+    impl_->subscriber("");
   } catch (...) {
     impl_->destroy();
     throw;
@@ -126,22 +154,26 @@ DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
 
 DdsSession::~DdsSession() { impl_->destroy(); }
 
-DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& topic) {
-  fdds::DataWriterQos qos = impl_->publisher->get_default_datawriter_qos();
+DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& topic,
+                                              const std::string& partition) {
+  fdds::Publisher* publisher = impl_->publisher(partition);
+  fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   apply_writer_qos(qos, kind, impl_->dds);
-  fdds::DataWriter* writer = impl_->publisher->create_datawriter(impl_->topic(kind, topic), qos);
+  fdds::DataWriter* writer = publisher->create_datawriter(impl_->topic(kind, topic), qos);
   if (writer == nullptr) throw std::runtime_error("dds: cannot create a writer on " + topic);
   impl_->writers.push_back({writer, kind, topic});
   return static_cast<EndpointId>(impl_->writers.size() - 1);
 }
 
 DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& topic,
-                                              SampleHandler on_sample) {
-  fdds::DataReaderQos qos = impl_->subscriber->get_default_datareader_qos();
+                                              SampleHandler on_sample,
+                                              const std::string& partition) {
+  fdds::Subscriber* subscriber = impl_->subscriber(partition);
+  fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
   apply_reader_qos(qos, kind, impl_->dds);
   auto listener = std::make_unique<ReaderListener>(take_function(kind), std::move(on_sample));
   // Listening to data_available only; every other status goes to the (absent) parent listeners.
-  fdds::DataReader* reader = impl_->subscriber->create_datareader(
+  fdds::DataReader* reader = subscriber->create_datareader(
       impl_->topic(kind, topic), qos, listener.get(), fdds::StatusMask::data_available());
   if (reader == nullptr) throw std::runtime_error("dds: cannot create a reader on " + topic);
   impl_->readers.push_back({reader, std::move(listener)});

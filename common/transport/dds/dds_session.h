@@ -29,9 +29,11 @@ class DdsSession {
   DdsSession(const DdsSession&) = delete;
   DdsSession& operator=(const DdsSession&) = delete;
 
-  // `kind` gives the sample type and the QoS; `topic` the DDS topic name.
-  EndpointId add_writer(Topic kind, const std::string& topic);
-  EndpointId add_reader(Topic kind, const std::string& topic, SampleHandler on_sample);
+  // `kind` gives the sample type and the QoS; `topic` the DDS topic name; `partition` the DDS
+  // partition of the endpoint's publisher/subscriber ("": the default partition).
+  EndpointId add_writer(Topic kind, const std::string& topic, const std::string& partition = "");
+  EndpointId add_reader(Topic kind, const std::string& topic, SampleHandler on_sample,
+                        const std::string& partition = "");
 
   // The CDR size `m` takes on the wire (what TransportStats counts).
   std::uint32_t serialized_size(const Message& m) const;

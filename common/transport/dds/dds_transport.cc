@@ -13,12 +13,14 @@
 #include "common/transport/dds/dds_session.h"
 #include "common/transport/dds/delayed_writer.h"
 #include "common/transport/dds/inbox.h"
+#include "common/transport/dds/outlets.h"
 
 namespace skyweave {
 
 namespace {
 
 using dds::DdsSession;
+using dds::Outlets;
 constexpr auto kFlushTimeout = std::chrono::seconds(5);
 constexpr auto kMatchPoll = std::chrono::milliseconds(10);
 constexpr auto kWatchdogPeriod = std::chrono::milliseconds(100);
@@ -70,9 +72,9 @@ void validate(const DdsOptions& o) {
 
 class DdsPort : public Port {
  public:
-  DdsPort(DdsSession& session, const std::array<int, kTopicCount>& writers, DelayedWriter& delayed,
+  DdsPort(DdsSession& session, const Outlets& outlets, DelayedWriter& delayed,
           TransportStats& stats, const std::string& self)
-      : session_(session), writers_(writers), delayed_(delayed), stats_(stats), self_(self) {}
+      : session_(session), outlets_(outlets), delayed_(delayed), stats_(stats), self_(self) {}
 
   void publish(const Message& m, const PublishOptions& options) override {
     // A role's FINAL metrics carry this process's traffic so far (summary.json "topics"): the
@@ -105,7 +107,7 @@ class DdsPort : public Port {
 
   void publish_now(const Message& m, const PublishOptions& options) {
     const Topic t = topic_of(m);
-    if (writers_[static_cast<int>(t)] < 0) {
+    if (!outlets_.publishes(t)) {
       throw std::logic_error("dds: " + self_ + " publishes " + topic_name(t) +
                              ", which the topology does not give it");
     }
@@ -115,12 +117,12 @@ class DdsPort : public Port {
     if (options.delay_ms > 0) {
       delayed_.schedule(SteadyClock::now() + to_duration(options.delay_ms / 1000.0), m);
     } else {
-      session_.write(writers_[static_cast<int>(t)], m);
+      outlets_.write(m);
     }
   }
 
   DdsSession& session_;
-  const std::array<int, kTopicCount>& writers_;
+  const Outlets& outlets_;
   DelayedWriter& delayed_;
   TransportStats& stats_;
   const std::string& self_;
@@ -137,23 +139,22 @@ class Runner {
         session_(options.dds, options.profile_file,
                  "skyweave " + options.run_id + " " + options.self,
                  "run_id=" + options.run_id + ";self=" + options.self),
-        delayed_([this](const Message& m) {
-          session_.write(writers_[static_cast<int>(topic_of(m))], m);
-        }),
-        port_(session_, writers_, delayed_, stats_, options_.self) {
-    writers_.fill(-1);
+        outlets_(session_, topology_, options_.self),
+        delayed_([this](const Message& m) { outlets_.write(m); }),
+        port_(session_, outlets_, delayed_, stats_, options_.self) {
     readers_.fill(-1);
     const Participant& me =
         *std::find_if(topology_.begin(), topology_.end(),
                       [&](const Participant& p) { return p.name == options.self; });
     for (int k = 0; k < kTopicCount; ++k) {
       const auto t = static_cast<Topic>(k);
-      if (me.publishes & topic_bit(t)) writers_[k] = session_.add_writer(t, topic_name(t));
       if (me.subscribes & topic_bit(t)) {
-        readers_[k] = session_.add_reader(t, topic_name(t),
-                                          [this](Message&& m) {
-                                            if (role_.wants(m)) inbox_.push(std::move(m));
-                                          });
+        readers_[k] = session_.add_reader(
+            t, topic_name(t),
+            [this](Message&& m) {
+              if (role_.wants(m)) inbox_.push(std::move(m));
+            },
+            read_partition(me, t));
       }
     }
   }
@@ -199,6 +200,11 @@ class Runner {
   }
 
  private:
+  const Participant& me() const {
+    return *std::find_if(topology_.begin(), topology_.end(),
+                         [&](const Participant& p) { return p.name == options_.self; });
+  }
+
   void check_watchdog() const {
     if (!options_.watchdog) return;
     if (auto failure = options_.watchdog()) throw std::runtime_error(*failure);
@@ -216,12 +222,15 @@ class Runner {
                       std::to_string(have) + " of " + std::to_string(want) + " " + what;
         }
       };
-      // A participant's own writer and reader of one topic match each other (ready, proposal):
-      // the matched counts include that one, the topology's expectations do not.
-      const int own = writers_[k] >= 0 && readers_[k] >= 0 ? 1 : 0;
-      if (writers_[k] >= 0) {
-        check(session_.matched_readers(writers_[k]) - own,
-              expected_readers(topology_, options_.self, t), "readers");
+      // A participant's own writer and reader of one topic match each other (ready, proposal)
+      // when they share a partition: the matched counts include that one, the topology's
+      // expectations do not.
+      const std::string mine = readers_[k] >= 0 ? read_partition(me(), t) : std::string();
+      int own = 0;
+      for (const auto& o : outlets_.of(t)) {
+        const int self_match = readers_[k] >= 0 && o.route.partition == mine ? 1 : 0;
+        own = std::max(own, self_match);
+        check(session_.matched_readers(o.writer) - self_match, o.route.readers, "readers");
       }
       if (readers_[k] >= 0) {
         check(session_.matched_writers(readers_[k]) - own,
@@ -284,9 +293,9 @@ class Runner {
   // Declaration order is destruction order reversed: the timer thread stops before the session
   // is deleted, and the session (whose listeners push into the inbox) before the inbox.
   Inbox inbox_;
-  std::array<int, kTopicCount> writers_{};
   std::array<int, kTopicCount> readers_{};
   DdsSession session_;
+  Outlets outlets_;
   DelayedWriter delayed_;
   DdsPort port_;
   std::deque<Message> backlog_;

@@ -1,0 +1,83 @@
+#include "common/transport/topology.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace skyweave {
+namespace {
+
+const Participant& find(const std::vector<Participant>& all, const std::string& name) {
+  for (const auto& p : all) {
+    if (p.name == name) return p;
+  }
+  throw std::runtime_error("no participant " + name);
+}
+
+TEST(Topology, EachUavReadsItsObservationsAndPoliciesInItsOwnPartition) {
+  const auto all = swarm_topology(3, TopicUse{false, true, false});
+  for (int id = 1; id <= 3; ++id) {
+    const Participant& uav = find(all, uav_name(id));
+    EXPECT_EQ(uav.uav, id);
+    EXPECT_EQ(read_partition(uav, Topic::kObservation), "uav " + std::to_string(id));
+    EXPECT_EQ(read_partition(uav, Topic::kPolicy), "uav " + std::to_string(id));
+    EXPECT_EQ(read_partition(uav, Topic::kSlot), "");
+    EXPECT_EQ(read_partition(uav, Topic::kProposal), "");
+  }
+  EXPECT_EQ(find(all, "env").uav, 0);
+
+  // The env writes observations through three writers, one reader each; the BS policies likewise.
+  for (const auto& [self, topic] : {std::pair{"env", Topic::kObservation},
+                                    std::pair{"bs", Topic::kPolicy}}) {
+    const std::vector<Route> routes = write_routes(all, self, topic);
+    ASSERT_EQ(routes.size(), 3U) << self;
+    for (int id = 1; id <= 3; ++id) {
+      EXPECT_EQ(routes[id - 1].partition, "uav " + std::to_string(id));
+      EXPECT_EQ(routes[id - 1].readers, 1);
+      EXPECT_EQ(routes[id - 1].uav, id);
+    }
+  }
+  // Every other topic: one writer in the default partition for all readers (slot: bs + 3 UAVs).
+  const std::vector<Route> slot = write_routes(all, "env", Topic::kSlot);
+  ASSERT_EQ(slot.size(), 1U);
+  EXPECT_EQ(slot[0].partition, "");
+  EXPECT_EQ(slot[0].readers, 4);
+  EXPECT_EQ(slot[0].uav, 0);
+  EXPECT_TRUE(write_routes(all, "uav 1", Topic::kObservation).empty());  // it publishes none
+}
+
+TEST(Topology, AReaderOutsideTheUavPartitionsGetsACatchAllWriter) {
+  const TopicSet obs = topic_bit(Topic::kObservation);
+  const std::vector<Participant> all = {
+      {"env", obs, 0}, {"uav 1", 0, obs, 1}, {"monitor", 0, obs}, {"viewer", 0, obs}};
+  const std::vector<Route> routes = write_routes(all, "env", Topic::kObservation);
+  ASSERT_EQ(routes.size(), 2U);
+  EXPECT_EQ(routes[0].partition, "uav 1");
+  EXPECT_EQ(routes[1].partition, "");
+  EXPECT_EQ(routes[1].readers, 2);
+  EXPECT_EQ(routes[1].uav, 0);
+}
+
+TEST(Topology, UavsReadTheFormationOnlyWhenAskedTo) {
+  const TopicSet formation = topic_bit(Topic::kFormation);
+  EXPECT_FALSE(find(swarm_topology(2, TopicUse{false, false, false}), "uav 2").subscribes & formation);
+  EXPECT_TRUE(find(swarm_topology(2, TopicUse{false, false, true}), "uav 2").subscribes & formation);
+  // The env reads it in any case: it applies Phi(t).
+  EXPECT_TRUE(find(swarm_topology(2, TopicUse{false, false, false}), "env").subscribes & formation);
+}
+
+TEST(Topology, OnlyObservationsAndPoliciesHaveAnAddressee) {
+  msg::Observation o;
+  o.uav(2);
+  msg::Policy p;
+  p.uav(3);
+  msg::UavAction a;
+  a.uav(2);
+  EXPECT_EQ(addressee(Message(o)), 2);
+  EXPECT_EQ(addressee(Message(p)), 3);
+  EXPECT_EQ(addressee(Message(a)), 0);  // keyed by its sender, read by the env alone
+}
+
+}  // namespace
+}  // namespace skyweave
