@@ -36,6 +36,9 @@ void EnvRole::start_episode() {
 }
 
 void EnvRole::begin_slot(Port& out) {
+  // The slot starts before its first sample leaves: its latency and realtime length include the
+  // publishing.
+  slot_start_ns_ = out.now();
   const SlotId id = current();
   msg::SlotStart start;
   start.run_id() = run_id_;
@@ -52,7 +55,6 @@ void EnvRole::begin_slot(Port& out) {
   for (auto& a : actions_) a.reset();
   formation_.reset();
   checked_formation_.reset();
-  slot_start_ns_ = out.now();
 }
 
 void EnvRole::publish_observations(bool done, Port& out) {

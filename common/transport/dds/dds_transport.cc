@@ -12,7 +12,7 @@
 
 #include "common/transport/dds/dds_session.h"
 #include "common/transport/dds/delayed_writer.h"
-#include "common/transport/dds/inbox.h"
+#include "common/transport/dds/dispatcher.h"
 #include "common/transport/dds/outlets.h"
 
 namespace skyweave {
@@ -20,6 +20,7 @@ namespace skyweave {
 namespace {
 
 using dds::DdsSession;
+using dds::Dispatcher;
 using dds::Outlets;
 constexpr auto kFlushTimeout = std::chrono::seconds(5);
 constexpr auto kMatchPoll = std::chrono::milliseconds(10);
@@ -136,6 +137,7 @@ class Runner {
         options_(options),
         stats_(stats),
         topology_(with_ready(options.topology)),
+        dispatcher_(role_, port_, stats_),  // port_ is used only once the role runs
         session_(options.dds, options.profile_file,
                  "skyweave " + options.run_id + " " + options.self,
                  "run_id=" + options.run_id + ";self=" + options.self),
@@ -151,46 +153,46 @@ class Runner {
       if (me.subscribes & topic_bit(t)) {
         readers_[k] = session_.add_reader(
             t, topic_name(t),
-            [this](Message&& m) {
-              if (role_.wants(m)) inbox_.push(std::move(m));
-            },
+            [this](Message&& m) { dispatcher_.deliver(std::move(m)); },
             read_partition(me, t));
       }
     }
   }
 
+  ~Runner() { dispatcher_.close(); }
+
   void run() {
     wait_until_everyone_ready();
-    role_.start(port_);
-    auto last_message = SteadyClock::now();
-    for (auto& m : backlog_) {
-      if (role_.finished()) break;
-      role_.on_message(m, port_);
-    }
+    dispatcher_.locked([&] {
+      role_.start(port_);
+      for (auto& m : backlog_) {
+        if (role_.finished()) break;
+        role_.on_message(m, port_);
+      }
+    });
     backlog_.clear();
+    dispatcher_.go_live();
     const auto stall = to_duration(options_.stall_s);
-    while (!role_.finished()) {
+    auto last_deadline = SteadyClock::now();
+    while (!dispatcher_.finished()) {
       delayed_.rethrow_error();
-      const std::optional<TimeNs> deadline = role_.next_deadline();
+      const std::optional<TimeNs> deadline = dispatcher_.locked([&] { return role_.next_deadline(); });
       const TimeNs now_ns = realtime_ns();
       if (deadline && now_ns >= *deadline) {
-        role_.on_deadline(now_ns, port_);
-        last_message = SteadyClock::now();
+        dispatcher_.locked([&] { role_.on_deadline(now_ns, port_); });
+        last_deadline = SteadyClock::now();
         continue;
       }
+      auto stall_at = [&] { return std::max(dispatcher_.last_message(), last_deadline) + stall; };
       const auto wake = deadline ? SteadyClock::now() + std::chrono::nanoseconds(*deadline - now_ns)
-                                 : last_message + stall;
+                                 : stall_at();
       check_watchdog();
-      auto m = inbox_.pop_until(
+      const bool handled = dispatcher_.handle_next(
           options_.watchdog ? std::min(wake, SteadyClock::now() + kWatchdogPeriod) : wake);
-      if (m) {
-        stats_[topic_of(*m)].samples_taken += 1;
-        if (topic_of(*m) == Topic::kReady) continue;  // late or repeated; start-up is over
-        last_message = SteadyClock::now();
-        role_.on_message(*m, port_);
-      } else if (!deadline && SteadyClock::now() >= last_message + stall) {
+      if (!handled && !deadline && SteadyClock::now() >= stall_at()) {
+        const std::string waiting = dispatcher_.locked([&] { return role_.waiting_for(); });
         throw std::runtime_error("stall: no message for " + seconds_text(options_.stall_s) +
-                                 " s; " + options_.self + " is waiting for " + role_.waiting_for());
+                                 " s; " + options_.self + " is waiting for " + waiting);
       }
     }
     delayed_.drain();
@@ -256,7 +258,7 @@ class Runner {
         self_ready = true;
       }
       check_watchdog();
-      if (auto m = inbox_.pop_until(SteadyClock::now() + kMatchPoll)) {
+      if (auto m = dispatcher_.pop_until(SteadyClock::now() + kMatchPoll)) {
         stats_[topic_of(*m)].samples_taken += 1;
         if (const auto* ready = std::get_if<msg::Ready>(&*m)) {
           // Another run's Ready (same domain by mistake) must not start this one.
@@ -291,8 +293,9 @@ class Runner {
   TransportStats& stats_;
   std::vector<Participant> topology_;
   // Declaration order is destruction order reversed: the timer thread stops before the session
-  // is deleted, and the session (whose listeners push into the inbox) before the inbox.
-  Inbox inbox_;
+  // is deleted, and the session (whose listeners deliver to the dispatcher) before the
+  // dispatcher; ~Runner closes the dispatcher before the port goes.
+  Dispatcher dispatcher_;
   std::array<int, kTopicCount> readers_{};
   DdsSession session_;
   Outlets outlets_;

@@ -22,4 +22,24 @@ std::optional<Message> Inbox::pop_until(SteadyClock::time_point until) {
   return m;
 }
 
+bool Inbox::wait_until(SteadyClock::time_point until) {
+  std::unique_lock lock(mutex_);
+  arrived_.wait_until(lock, until, [this] { return !messages_.empty() || woken_; });
+  woken_ = false;
+  return !messages_.empty();
+}
+
+void Inbox::wake() {
+  {
+    std::lock_guard lock(mutex_);
+    woken_ = true;
+  }
+  arrived_.notify_one();
+}
+
+bool Inbox::empty() {
+  std::lock_guard lock(mutex_);
+  return messages_.empty();
+}
+
 }  // namespace skyweave

@@ -1,5 +1,5 @@
-// The one queue between Fast DDS's listener threads and the role's thread: listeners push every
-// sample they take, the role's thread pops them, so the role itself stays single-threaded.
+// The queue between Fast DDS's listener threads and the role's thread (dispatcher.h): listeners
+// push the samples they do not hand to the role themselves, the role's thread pops them.
 #pragma once
 
 #include <chrono>
@@ -19,11 +19,16 @@ class Inbox {
   void push(Message m);
   // The oldest message, waiting for one until `until` (nullopt on timeout).
   std::optional<Message> pop_until(SteadyClock::time_point until);
+  // Whether a message is queued, waiting for one until `until` or a wake().
+  bool wait_until(SteadyClock::time_point until);
+  void wake();
+  bool empty();
 
  private:
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<Message> messages_;
+  bool woken_ = false;
 };
 
 }  // namespace skyweave

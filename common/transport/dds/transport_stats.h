@@ -16,8 +16,9 @@ struct TopicTraffic {
   std::uint64_t samples_taken = 0;  // every valid sample read, wrong run_id and ready included
 };
 
-// Written only by the thread that runs the role (the one that calls Role::on_message), so a role
-// may read it from its callbacks without locking.
+// Written only by the thread that runs the role at the time (Role::on_message and publish run
+// under the dispatcher's lock, dispatcher.h), so a role may read it from its callbacks without
+// locking.
 struct TransportStats {
   std::array<TopicTraffic, kTopicCount> topics{};
 
