@@ -156,5 +156,21 @@ TEST(Dispatcher, ARoleFinishedOnAListenerThreadWakesItsOwnThread) {
   EXPECT_TRUE(d.finished());
 }
 
+TEST(Dispatcher, TheStallClockStartsWithTheRunAndMovesWithEverySample) {
+  RecordingRole role(10);
+  NullPort port;
+  TransportStats stats;
+  Dispatcher d(role, port, stats);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // discovery, however long
+  const auto live = SteadyClock::now();
+  d.go_live();
+  EXPECT_GE(d.last_message(), live);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto sent = SteadyClock::now();
+  d.deliver(slot(1, 0));  // handled on this thread
+  EXPECT_EQ(role.seen_[1], (std::vector<int>{0}));
+  EXPECT_GE(d.last_message(), sent);
+}
+
 }  // namespace
 }  // namespace skyweave

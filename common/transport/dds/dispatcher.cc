@@ -35,6 +35,8 @@ void Dispatcher::deliver(Message m) {
 void Dispatcher::go_live() {
   std::lock_guard lock(mutex_);
   live_ = true;
+  // The stall watchdog counts from the start of the run, not from discovery.
+  last_message_ = SteadyClock::now().time_since_epoch().count();
 }
 
 bool Dispatcher::handle_next(SteadyClock::time_point until) {

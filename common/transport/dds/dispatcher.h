@@ -40,7 +40,7 @@ class Dispatcher {
     const Owner owner(owner_);
     return f();
   }
-  // From now on samples may be handled on the listener threads.
+  // From now on samples may be handled on the listener threads (and the stall clock runs).
   void go_live();
 
   // Role's thread: handles the oldest queued sample, waiting for one until `until`. Returns false
