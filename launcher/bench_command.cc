@@ -50,6 +50,10 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   for (const auto& [topic, t] : s["topics"].items()) bytes += t["bytes"].get<double>();
   const double stepping_s = s["stepping_s"].is_number() ? s["stepping_s"].get<double>() : 0.0;
   const double p50 = s["slot_latency_us"]["p50"].get<double>();
+  nlohmann::ordered_json hops = nlohmann::ordered_json::object();
+  if (s["hop_latency_us"].is_object()) {
+    for (const auto& [topic, p] : s["hop_latency_us"].items()) hops[topic] = p["p50"];
+  }
   nlohmann::ordered_json j{
       {"bench", "swarm"},
       {"uavs", o.uavs},
@@ -59,6 +63,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"bytes_per_slot", slots > 0 ? bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
+      {"hop_us_p50", hops},
       {"rss_mb_max", s["rss_mb_max"]},
       {"wall_s", s["wall_s"]}};
   std::cout << j.dump() << std::endl;

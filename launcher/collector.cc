@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/io/csv.h"
+#include "common/protocol/metrics.h"
 #include "common/protocol/records.h"
 #include "common/transport/topology.h"
 
@@ -136,6 +137,10 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
   summary.error = error;
   summary.report_age_ms = percentiles(samples_["report_age_ms"]);
   summary.report_age_slots = percentiles(samples_["report_age_slots"]);
+  for (const auto& [name, values] : samples_) {
+    if (!name.starts_with(kHopLatencyPrefix)) continue;
+    if (auto p = percentiles(values)) summary.hop_latency_us[name.substr(kHopLatencyPrefix.size())] = *p;
+  }
   constexpr std::string_view kRejected = "rejected.", kTopic = "topic.";
   for (const auto& [source, counters] : counters_) {
     for (const auto& [name, value] : counters) {

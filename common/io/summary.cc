@@ -60,6 +60,11 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["slot_latency_us"] = to_json(run.slot_latency_us);
   j["report_age_ms"] = to_json(run.report_age_ms);
   j["report_age_slots"] = to_json(run.report_age_slots);
+  if (run.hop_latency_us.empty()) {
+    j["hop_latency_us"] = nullptr;
+  } else {
+    for (const auto& [name, p] : run.hop_latency_us) j["hop_latency_us"][name] = to_json(p);
+  }
   j["rss_mb_max"] = run.rss_mb_max;
   j["rejected"] = nlohmann::json::object();
   for (const auto& [reason, n] : run.rejected) j["rejected"][reason] = n;

@@ -32,6 +32,8 @@ struct RunSummary {
   std::optional<Percentiles> slot_latency_us;
   std::optional<Percentiles> report_age_ms;
   std::optional<Percentiles> report_age_slots;
+  // Per topic name: one-way latency of its samples in µs, writer to reader (empty in `sim`).
+  std::map<std::string, Percentiles> hop_latency_us;
   double rss_mb_max = 0.0;
   // Per topic name: messages and bytes written, summed over the processes (empty in `sim`).
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> topics;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/protocol/gate.h"
@@ -14,5 +15,9 @@ msg::Metrics final_metrics(const std::string& run_id, const std::string& source,
                            const RejectCounter& rejects);
 void add_counter(msg::Metrics& m, const std::string& name, std::uint64_t value);
 void add_sample(msg::Metrics& m, const std::string& name, std::vector<double> values);
+
+// FINAL samples "hop_latency_us.TOPIC": one-way transport latencies of the topic's samples as
+// the DDS adapter of the reading process measured them.
+inline constexpr std::string_view kHopLatencyPrefix = "hop_latency_us.";
 
 }  // namespace skyweave

@@ -56,6 +56,16 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   EXPECT_TRUE(summary["slot_latency_us"].is_object());
   EXPECT_GT(summary["rss_mb_max"].get<double>(), 1.0);
   EXPECT_TRUE(summary["rejected"].empty()) << summary.dump();
+  // Every hop of the slot was measured where it arrived (one clock: this host's).
+  for (const char* topic : {"skyweave/observation", "skyweave/action", "skyweave/status",
+                            "skyweave/formation", "skyweave/slot"}) {
+    const auto& hop = summary["hop_latency_us"][topic];
+    ASSERT_TRUE(hop.is_object()) << topic << " " << summary.dump();
+    EXPECT_GT(hop["p50"].get<double>(), 0.0) << topic;
+    EXPECT_GE(hop["p99"].get<double>(), hop["p50"].get<double>()) << topic;
+  }
+  const auto sim_summary = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
+  EXPECT_TRUE(sim_summary["hop_latency_us"].is_null());  // no transport, no hops
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,
@@ -78,6 +88,10 @@ TEST(Swarm, RealtimeWithReportLatencyMeasuresReportAge) {
   // Reports held back 120 ms arrive two or more 50 ms slots late: the BS forms on stale reports.
   EXPECT_GE(summary["report_age_slots"]["p50"].get<double>(), 2.0) << summary.dump();
   EXPECT_GT(summary["formations_on_stale_reports"].get<long>(), 0);
+  // The hop latency is the transport's alone: the 120 ms the adapter held each report back is in
+  // the report age, not in the status hop.
+  EXPECT_LT(summary["hop_latency_us"]["skyweave/status"]["p50"].get<double>(), 60000.0)
+      << summary.dump();
   // 40 slots were stepped, with every row written.
   const std::string slots = read_file(dir / "run" / "slots.csv");
   EXPECT_EQ(std::count(slots.begin(), slots.end(), '\n'), 1 + 40 * 3);

@@ -14,13 +14,16 @@
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <chrono>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "common/transport/dds/qos.h"
 #include "common/transport/dds/type_table.h"
+#include "common/util/reservoir.h"
 
 namespace skyweave::dds {
 
@@ -29,15 +32,40 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
+// Bounded: a run of any length keeps at most this many latencies per reader.
+constexpr std::size_t kLatencySample = 4096;
+
 class ReaderListener : public fdds::DataReaderListener {
  public:
-  ReaderListener(TakeFn take, DdsSession::SampleHandler handler)
-      : take_(take), handler_(std::move(handler)) {}
-  void on_data_available(fdds::DataReader* reader) override { take_(reader, handler_); }
+  ReaderListener(Topic kind, TakeFn take, DdsSession::SampleHandler handler)
+      : take_(take),
+        handler_(std::move(handler)),
+        latencies_(kLatencySample, static_cast<std::uint64_t>(kind)),
+        on_sample_([this](Message&& m, std::int64_t source_ns) {
+          record(source_ns);
+          handler_(std::move(m));
+        }) {}
+  void on_data_available(fdds::DataReader* reader) override { take_(reader, on_sample_); }
+
+  std::vector<double> latencies_us() const {
+    std::lock_guard lock(mutex_);
+    return latencies_.values();
+  }
 
  private:
+  void record(std::int64_t source_ns) {
+    const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                         std::chrono::system_clock::now().time_since_epoch())
+                         .count();
+    std::lock_guard lock(mutex_);
+    latencies_.add(static_cast<double>(now - source_ns) / 1e3);
+  }
+
   TakeFn take_;
   DdsSession::SampleHandler handler_;
+  mutable std::mutex mutex_;
+  Reservoir latencies_;
+  SampleFn on_sample_;
 };
 
 struct Writer {
@@ -48,6 +76,7 @@ struct Writer {
 
 struct Reader {
   fdds::DataReader* reader;
+  Topic kind;
   std::unique_ptr<ReaderListener> listener;
 };
 
@@ -171,12 +200,12 @@ DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& top
   fdds::Subscriber* subscriber = impl_->subscriber(partition);
   fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
   apply_reader_qos(qos, kind, impl_->dds);
-  auto listener = std::make_unique<ReaderListener>(take_function(kind), std::move(on_sample));
+  auto listener = std::make_unique<ReaderListener>(kind, take_function(kind), std::move(on_sample));
   // Listening to data_available only; every other status goes to the (absent) parent listeners.
   fdds::DataReader* reader = subscriber->create_datareader(
       impl_->topic(kind, topic), qos, listener.get(), fdds::StatusMask::data_available());
   if (reader == nullptr) throw std::runtime_error("dds: cannot create a reader on " + topic);
-  impl_->readers.push_back({reader, std::move(listener)});
+  impl_->readers.push_back({reader, kind, std::move(listener)});
   return static_cast<EndpointId>(impl_->readers.size() - 1);
 }
 
@@ -223,6 +252,16 @@ int DdsSession::matched_writers(EndpointId reader) const {
 
 const std::string& DdsSession::topic_of(EndpointId writer) const {
   return impl_->writers.at(writer).topic;
+}
+
+std::vector<double> DdsSession::hop_latency_us(Topic kind) const {
+  std::vector<double> all;
+  for (const auto& r : impl_->readers) {
+    if (r.kind != kind) continue;
+    const std::vector<double> mine = r.listener->latencies_us();
+    all.insert(all.end(), mine.begin(), mine.end());
+  }
+  return all;
 }
 
 bool DdsSession::wait_for_acknowledgments(std::chrono::milliseconds timeout) {

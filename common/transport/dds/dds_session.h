@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/io/config.h"
 #include "common/transport/message.h"
@@ -43,6 +44,10 @@ class DdsSession {
   int matched_readers(EndpointId writer) const;
   int matched_writers(EndpointId reader) const;
   const std::string& topic_of(EndpointId writer) const;
+
+  // One-way latencies (µs, writer's write to this process's take, CLOCK_REALTIME on both sides)
+  // of the samples the readers of `kind` took: a uniform sample of at most 4096 per reader.
+  std::vector<double> hop_latency_us(Topic kind) const;
 
   // Waits, at most `timeout` in total, until every matched reader acknowledged every sample.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout);

@@ -14,6 +14,7 @@
 #include "common/transport/dds/delayed_writer.h"
 #include "common/transport/dds/dispatcher.h"
 #include "common/transport/dds/outlets.h"
+#include "common/protocol/metrics.h"
 
 namespace skyweave {
 
@@ -93,7 +94,15 @@ class DdsPort : public Port {
  private:
   void add_traffic(msg::Metrics& m) const {
     for (int k = 0; k < kTopicCount; ++k) {
-      const TopicTraffic& t = stats_[static_cast<Topic>(k)];
+      const auto topic = static_cast<Topic>(k);
+      // Ready samples wait for discovery; their latency says nothing about the run's hops.
+      if (topic != Topic::kReady) {
+        std::vector<double> hops = session_.hop_latency_us(topic);
+        if (!hops.empty()) {
+          add_sample(m, std::string(kHopLatencyPrefix) + topic_name(topic), std::move(hops));
+        }
+      }
+      const TopicTraffic& t = stats_[topic];
       if (t.messages_written == 0) continue;
       const std::string prefix = std::string("topic.") + topic_name(static_cast<Topic>(k));
       for (const auto& [suffix, value] :

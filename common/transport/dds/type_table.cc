@@ -74,7 +74,7 @@ fdds::TopicDataType* make() {
 }
 
 template <std::size_t I>
-void take_all(fdds::DataReader* reader, const std::function<void(Message&&)>& handler) {
+void take_all(fdds::DataReader* reader, const SampleFn& handler) {
   fdds::SampleInfo info;
   for (;;) {
     Alternative<I> sample;
@@ -82,7 +82,9 @@ void take_all(fdds::DataReader* reader, const std::function<void(Message&&)>& ha
         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       return;
     }
-    if (info.valid_data) handler(Message(std::in_place_index<I>, std::move(sample)));
+    if (info.valid_data) {
+      handler(Message(std::in_place_index<I>, std::move(sample)), info.source_timestamp.to_ns());
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 // Internal to the DDS adapter; forward declarations keep Fast DDS out of this header.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 
 #include "common/transport/message.h"
@@ -13,8 +14,10 @@ class DataReader;
 
 namespace skyweave::dds {
 
-// Takes every available sample of `reader` and hands each valid one over as a Message.
-using TakeFn = void (*)(eprosima::fastdds::dds::DataReader*, const std::function<void(Message&&)>&);
+// Takes every available sample of `reader` and hands each valid one over as a Message, with the
+// writer's source timestamp (CLOCK_REALTIME, ns).
+using SampleFn = std::function<void(Message&&, std::int64_t source_ns)>;
+using TakeFn = void (*)(eprosima::fastdds::dds::DataReader*, const SampleFn&);
 
 // A new `XPubSubType` for the topic kind; the caller owns it (TypeSupport takes it over).
 eprosima::fastdds::dds::TopicDataType* make_type(Topic kind);
