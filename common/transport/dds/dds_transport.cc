@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/protocol/metrics.h"
 #include "common/transport/dds/dds_session.h"
 #include "common/transport/dds/delayed_writer.h"
 #include "common/transport/dds/dispatcher.h"
 #include "common/transport/dds/outlets.h"
-#include "common/protocol/metrics.h"
 
 namespace skyweave {
 
@@ -154,16 +154,13 @@ class Runner {
         delayed_([this](const Message& m) { outlets_.write(m); }),
         port_(session_, outlets_, delayed_, stats_, options_.self) {
     readers_.fill(-1);
-    const Participant& me =
-        *std::find_if(topology_.begin(), topology_.end(),
-                      [&](const Participant& p) { return p.name == options.self; });
     for (int k = 0; k < kTopicCount; ++k) {
       const auto t = static_cast<Topic>(k);
-      if (me.subscribes & topic_bit(t)) {
+      if (me().subscribes & topic_bit(t)) {
         readers_[k] = session_.add_reader(
             t, topic_name(t),
             [this](Message&& m) { dispatcher_.deliver(std::move(m)); },
-            read_partition(me, t));
+            read_partition(me(), t));
       }
     }
   }

@@ -5,7 +5,10 @@
 namespace skyweave::dds {
 
 Dispatcher::Dispatcher(Role& role, Port& port, TransportStats& stats)
-    : role_(role), port_(port), stats_(stats), last_message_(SteadyClock::now().time_since_epoch().count()) {}
+    : role_(role),
+      port_(port),
+      stats_(stats),
+      last_message_(SteadyClock::now().time_since_epoch().count()) {}
 
 void Dispatcher::deliver(Message m) {
   if (failed_ || !role_.wants(m)) return;
