@@ -115,29 +115,31 @@ struct DdsSession::Impl {
   }
 
   fdds::Publisher* publisher(const std::string& partition) {
-    auto [it, fresh] = publishers.try_emplace(partition, nullptr);
-    if (fresh) {
-      fdds::PublisherQos qos = participant->get_default_publisher_qos();
-      if (!partition.empty()) qos.partition().push_back(partition.c_str());
-      it->second = participant->create_publisher(qos);
-      if (it->second == nullptr) {
-        publishers.erase(it);
-        throw std::runtime_error("dds: cannot create a publisher for partition '" + partition + "'");
-      }
-    }
-    return it->second;
+    return in_partition(
+        publishers, partition, participant->get_default_publisher_qos(),
+        [&](const fdds::PublisherQos& qos) { return participant->create_publisher(qos); },
+        "publisher");
   }
 
   fdds::Subscriber* subscriber(const std::string& partition) {
-    auto [it, fresh] = subscribers.try_emplace(partition, nullptr);
-    if (fresh) {
-      fdds::SubscriberQos qos = participant->get_default_subscriber_qos();
-      if (!partition.empty()) qos.partition().push_back(partition.c_str());
-      it->second = participant->create_subscriber(qos);
-      if (it->second == nullptr) {
-        subscribers.erase(it);
-        throw std::runtime_error("dds: cannot create a subscriber for partition '" + partition + "'");
-      }
+    return in_partition(
+        subscribers, partition, participant->get_default_subscriber_qos(),
+        [&](const fdds::SubscriberQos& qos) { return participant->create_subscriber(qos); },
+        "subscriber");
+  }
+
+  // The publisher or subscriber of `partition`, made on first use.
+  template <class Entity, class Qos, class Create>
+  static Entity* in_partition(std::map<std::string, Entity*>& made, const std::string& partition,
+                              Qos qos, Create create, const char* what) {
+    auto [it, fresh] = made.try_emplace(partition, nullptr);
+    if (!fresh) return it->second;
+    if (!partition.empty()) qos.partition().push_back(partition.c_str());
+    it->second = create(qos);
+    if (it->second == nullptr) {
+      made.erase(it);
+      throw std::runtime_error(std::string("dds: cannot create a ") + what + " for partition '" +
+                               partition + "'");
     }
     return it->second;
   }
