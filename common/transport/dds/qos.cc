@@ -122,6 +122,11 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
                            const std::string& name, const std::string& user_data) {
   qos.name(name);
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
+  // Every process's participant starts from the same unicast ports and moves on to the next free
+  // ones; Fast DDS gives up after 100 tries, so the 101st process on a host had no port of its
+  // own and never finished discovery (N = 128 stalled at exactly "100 of 130" matched). Enough for
+  // every UAV the IDL allows, plus env, bs and launcher.
+  qos.wire_protocol().builtin.mutation_tries = 4096;
 
   auto& transport = qos.transport();
   if (dds.transport == "shm") {
