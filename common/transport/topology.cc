@@ -41,7 +41,12 @@ int count(const std::vector<Participant>& all, const std::string& self, Topic t,
 }
 }  // namespace
 
+constexpr const char* kHub = "launcher";
+constexpr const char* kToHub = "ready to launcher";
+constexpr const char* kFromHub = "ready from launcher";
+
 int expected_writers(const std::vector<Participant>& all, const std::string& self, Topic t) {
+  if (t == Topic::kReady && !ready_hub(all).empty() && self != kHub) return 1;
   return count(all, self, t, true);
 }
 int expected_readers(const std::vector<Participant>& all, const std::string& self, Topic t) {
@@ -65,11 +70,30 @@ std::string read_partition(const Participant& reader, Topic t) {
   return addressed(t) && reader.uav > 0 ? uav_name(reader.uav) : std::string();
 }
 
+std::string ready_hub(const std::vector<Participant>& all) {
+  for (const auto& p : all) {
+    if (p.name == kHub) return kHub;
+  }
+  return {};
+}
+
+std::string read_partition(const std::vector<Participant>& all, const Participant& reader,
+                           Topic t) {
+  if (t == Topic::kReady && !ready_hub(all).empty()) {
+    return reader.name == kHub ? kToHub : kFromHub;
+  }
+  return read_partition(reader, t);
+}
+
 std::vector<Route> write_routes(const std::vector<Participant>& all, const std::string& self,
                                 Topic t) {
   const auto me = std::find_if(all.begin(), all.end(),
                                [&](const Participant& p) { return p.name == self; });
   if (me == all.end() || !(me->publishes & topic_bit(t))) return {};
+  if (t == Topic::kReady && !ready_hub(all).empty()) {
+    if (self == kHub) return {Route{kFromHub, expected_readers(all, self, t), 0}};
+    return {Route{kToHub, 1, 0}};
+  }
   if (!addressed(t)) return {Route{"", expected_readers(all, self, t), 0}};
   std::vector<Route> routes;
   int everything = 0;  // readers outside any UAV partition (a test's own participants)

@@ -28,7 +28,8 @@ struct TopicUse {
 // env, bs, uav 1..N, launcher, in that order.
 std::vector<Participant> swarm_topology(int uavs, const TopicUse& use = {});
 
-// How many participants other than `self` publish / subscribe `t`.
+// How many participants other than `self` publish / subscribe `t` (for skyweave/ready with a hub:
+// the ones `self` exchanges Ready with).
 int expected_writers(const std::vector<Participant>& all, const std::string& self, Topic t);
 int expected_readers(const std::vector<Participant>& all, const std::string& self, Topic t);
 
@@ -41,6 +42,15 @@ inline bool addressed(Topic t) { return (kAddressedTopics & topic_bit(t)) != 0; 
 int addressee(const Message& m);
 // "" (the default partition) for everything but a UAV's addressed topics.
 std::string read_partition(const Participant& reader, Topic t);
+
+// skyweave/ready goes through the launcher when the run has one: every process announces itself
+// to the launcher alone (partition "ready to launcher") and the launcher, once it heard everyone,
+// answers all of them (partition "ready from launcher"): 2N matches instead of N^2, which at
+// N = 128 kept discovery from ever finishing. Without a launcher (a test's own topology) every
+// process hears every other.
+std::string ready_hub(const std::vector<Participant>& all);  // "launcher", or "" if none
+// read_partition, with skyweave/ready routed through the hub.
+std::string read_partition(const std::vector<Participant>& all, const Participant& reader, Topic t);
 
 // One writer of `self` for `t`: the partition it writes into, the readers it must match there and
 // the UAV whose samples it carries (0: every sample of the topic).

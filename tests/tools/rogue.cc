@@ -73,13 +73,13 @@ int main(int argc, char** argv) {
     DdsOptions options;
     options.run_id = args.run_id;
     options.self = "rogue";
-    // Only the env and the rogue: the rogue waits for the env's endpoints, not for the whole run
-    // (the run does not wait for the rogue either; it must just be in the domain by --at-slot).
-    options.topology = {
-        {"env", topic_bit(Topic::kSlot) | topic_bit(Topic::kReady),
-         topic_bit(Topic::kAction) | topic_bit(Topic::kReady)},
-        {"rogue", topic_bit(Topic::kAction) | topic_bit(Topic::kReady),
-         topic_bit(Topic::kSlot) | topic_bit(Topic::kReady)}};
+    // Only the env, the launcher (the run's ready hub, topology.h) and the rogue: the rogue waits
+    // for the env's endpoints and the launcher's go, not for the whole run's topology (the run
+    // does not wait for the rogue either; it must just be in the domain by --at-slot).
+    const TopicSet ready = topic_bit(Topic::kReady);
+    options.topology = {{"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
+                        {"launcher", ready, ready},
+                        {"rogue", topic_bit(Topic::kAction) | ready, topic_bit(Topic::kSlot) | ready}};
     options.dds = config.dds;
     options.discovery_timeout_s = args.discovery_timeout_s;
     run_role_over_dds(rogue, options);

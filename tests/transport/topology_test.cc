@@ -67,6 +67,36 @@ TEST(Topology, UavsReadTheFormationOnlyWhenAskedTo) {
   EXPECT_TRUE(find(swarm_topology(2, TopicUse{false, false, false}), "env").subscribes & formation);
 }
 
+TEST(Topology, ReadyGoesThroughTheLauncherWhenThereIsOne) {
+  const auto all = swarm_topology(3);  // env, bs, uav 1..3, launcher: 6 participants
+  EXPECT_EQ(ready_hub(all), "launcher");
+  const std::vector<Route> to_hub = write_routes(all, "uav 2", Topic::kReady);
+  ASSERT_EQ(to_hub.size(), 1U);
+  EXPECT_EQ(to_hub[0].partition, "ready to launcher");
+  EXPECT_EQ(to_hub[0].readers, 1);
+  const std::vector<Route> from_hub = write_routes(all, "launcher", Topic::kReady);
+  ASSERT_EQ(from_hub.size(), 1U);
+  EXPECT_EQ(from_hub[0].partition, "ready from launcher");
+  EXPECT_EQ(from_hub[0].readers, 5);
+  EXPECT_EQ(read_partition(all, find(all, "launcher"), Topic::kReady), "ready to launcher");
+  EXPECT_EQ(read_partition(all, find(all, "env"), Topic::kReady), "ready from launcher");
+  EXPECT_EQ(expected_writers(all, "env", Topic::kReady), 1);
+  EXPECT_EQ(expected_writers(all, "launcher", Topic::kReady), 5);
+  // Other topics keep their partitions.
+  EXPECT_EQ(read_partition(all, find(all, "uav 2"), Topic::kObservation), "uav 2");
+  EXPECT_EQ(read_partition(all, find(all, "uav 2"), Topic::kSlot), "");
+
+  // Without a launcher every process hears every other, in the default partition.
+  const TopicSet ready = topic_bit(Topic::kReady);
+  const std::vector<Participant> two = {{"env", ready, ready}, {"uav 1", ready, ready, 1}};
+  EXPECT_EQ(ready_hub(two), "");
+  const std::vector<Route> plain = write_routes(two, "env", Topic::kReady);
+  ASSERT_EQ(plain.size(), 1U);
+  EXPECT_EQ(plain[0].partition, "");
+  EXPECT_EQ(plain[0].readers, 1);
+  EXPECT_EQ(read_partition(two, two[1], Topic::kReady), "");
+}
+
 TEST(Topology, OnlyObservationsAndPoliciesHaveAnAddressee) {
   msg::Observation o;
   o.uav(2);

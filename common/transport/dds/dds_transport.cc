@@ -160,7 +160,7 @@ class Runner {
         readers_[k] = session_.add_reader(
             t, topic_name(t),
             [this](Message&& m) { dispatcher_.deliver(std::move(m)); },
-            read_partition(me(), t));
+            read_partition(topology_, me(), t));
       }
     }
   }
@@ -233,7 +233,8 @@ class Runner {
       // A participant's own writer and reader of one topic match each other (ready, proposal)
       // when they share a partition: the matched counts include that one, the topology's
       // expectations do not.
-      const std::string mine = readers_[k] >= 0 ? read_partition(me(), t) : std::string();
+      const std::string mine =
+          readers_[k] >= 0 ? read_partition(topology_, me(), t) : std::string();
       int own = 0;
       for (const auto& o : outlets_.of(t)) {
         const int self_match = readers_[k] >= 0 && o.route.partition == mine ? 1 : 0;
@@ -249,14 +250,19 @@ class Runner {
   }
 
   void wait_until_everyone_ready() {
+    // With a hub (topology.h ready_hub) a process waits for the hub's Ready alone, and the hub
+    // announces itself only once it heard everyone: its Ready means every process is matched.
+    const std::string hub = ready_hub(topology_);
+    const bool am_hub = !hub.empty() && hub == options_.self;
     std::set<std::string> waiting;
     for (const auto& p : topology_) {
-      if (p.name != options_.self) waiting.insert(p.name);
+      if (p.name == options_.self) continue;
+      if (hub.empty() || am_hub || p.name == hub) waiting.insert(p.name);
     }
     bool self_ready = false;
     const auto give_up = SteadyClock::now() + to_duration(options_.discovery_timeout_s);
     while (!self_ready || !waiting.empty()) {
-      if (!self_ready && endpoints_matched(nullptr)) {
+      if (!self_ready && (!am_hub || waiting.empty()) && endpoints_matched(nullptr)) {
         msg::Ready ready;
         ready.run_id(options_.run_id);
         ready.source(options_.self);
