@@ -45,12 +45,16 @@ constexpr const char* kHub = "launcher";
 constexpr const char* kToHub = "ready to launcher";
 constexpr const char* kFromHub = "ready from launcher";
 
+// With a ready hub, a process other than the hub exchanges Ready with the hub alone.
+bool through_hub(const std::vector<Participant>& all, const std::string& self, Topic t) {
+  return t == Topic::kReady && self != kHub && !ready_hub(all).empty();
+}
+
 int expected_writers(const std::vector<Participant>& all, const std::string& self, Topic t) {
-  if (t == Topic::kReady && !ready_hub(all).empty() && self != kHub) return 1;
-  return count(all, self, t, true);
+  return through_hub(all, self, t) ? 1 : count(all, self, t, true);
 }
 int expected_readers(const std::vector<Participant>& all, const std::string& self, Topic t) {
-  return count(all, self, t, false);
+  return through_hub(all, self, t) ? 1 : count(all, self, t, false);
 }
 
 int addressee(const Message& m) {
@@ -91,8 +95,7 @@ std::vector<Route> write_routes(const std::vector<Participant>& all, const std::
                                [&](const Participant& p) { return p.name == self; });
   if (me == all.end() || !(me->publishes & topic_bit(t))) return {};
   if (t == Topic::kReady && !ready_hub(all).empty()) {
-    if (self == kHub) return {Route{kFromHub, expected_readers(all, self, t), 0}};
-    return {Route{kToHub, 1, 0}};
+    return {Route{self == kHub ? kFromHub : kToHub, expected_readers(all, self, t), 0}};
   }
   if (!addressed(t)) return {Route{"", expected_readers(all, self, t), 0}};
   std::vector<Route> routes;

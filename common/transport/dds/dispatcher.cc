@@ -52,7 +52,7 @@ bool Dispatcher::handle_next(SteadyClock::time_point until) {
   rethrow_error();
   const Owner owner(owner_);
   // Only this thread pops: what it saw is still there.
-  std::optional<Message> m = inbox_.pop_until(SteadyClock::time_point::min());
+  std::optional<Message> m = inbox_.try_pop();
   if (m) handle(*m);
   return m.has_value();
 }

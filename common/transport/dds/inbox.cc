@@ -17,6 +17,16 @@ std::optional<Message> Inbox::pop_until(SteadyClock::time_point until) {
   if (!arrived_.wait_until(lock, until, [this] { return !messages_.empty(); })) {
     return std::nullopt;
   }
+  return take_front();
+}
+
+std::optional<Message> Inbox::try_pop() {
+  std::lock_guard lock(mutex_);
+  if (messages_.empty()) return std::nullopt;
+  return take_front();
+}
+
+Message Inbox::take_front() {
   Message m = std::move(messages_.front());
   messages_.pop_front();
   return m;

@@ -19,12 +19,16 @@ class Inbox {
   void push(Message m);
   // The oldest message, waiting for one until `until` (nullopt on timeout).
   std::optional<Message> pop_until(SteadyClock::time_point until);
+  // The oldest message if one is queued, without waiting.
+  std::optional<Message> try_pop();
   // Whether a message is queued, waiting for one until `until` or a wake().
   bool wait_until(SteadyClock::time_point until);
   void wake();
   bool empty();
 
  private:
+  Message take_front();  // mutex_ held, not empty
+
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<Message> messages_;
