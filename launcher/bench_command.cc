@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/transport/dds/pingpong.h"
+#include "common/transport/dds/slot_floor.h"
 #include "launcher/swarm_run.h"
 
 namespace skyweave {
@@ -22,6 +23,21 @@ void bench_dds_pingpong(const Config& config, const PingPongBench& o) {
   std::cout << j.dump() << std::endl;
 }
 
+void bench_slot_floor(const Config& config, const SlotFloorBench& o) {
+  const PingPongResult rtt = measure_pingpong(config.dds, 1000);
+  const SlotFloorResult f = measure_slot_floor(config.dds, o.uavs, o.slots);
+  nlohmann::ordered_json j{
+      {"bench", "slot-floor"},
+      {"transport", config.dds.transport},
+      {"uavs", o.uavs},
+      {"slots", f.slots},
+      {"slots_per_s", f.slots_per_s},
+      {"slot_us", {{"p50", f.slot_us_p50}, {"p99", f.slot_us_p99}}},
+      {"rtt_us_p50", rtt.rtt_us_p50},
+      {"floor_over_rtt", rtt.rtt_us_p50 > 0 ? f.slot_us_p50 / rtt.rtt_us_p50 : 0.0}};
+  std::cout << j.dump() << std::endl;
+}
+
 void bench_swarm(const Config& base, const SwarmBench& o) {
   namespace fs = std::filesystem;
   Config config = base;
@@ -32,6 +48,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   config.clock.mode = ClockMode::kLockstep;
 
   const PingPongResult rtt = measure_pingpong(config.dds, 1000);
+  const SlotFloorResult floor = measure_slot_floor(config.dds, o.uavs, o.slots);
   const bool temporary = o.out_dir.empty();
   const fs::path dir = temporary ? fs::temp_directory_path() /
                                        ("skyweave-bench-" + std::to_string(::getpid()))
@@ -63,6 +80,9 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"bytes_per_slot", slots > 0 ? bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
+      {"floor_us_p50", floor.slot_us_p50},
+      {"floor_over_rtt", rtt.rtt_us_p50 > 0 ? floor.slot_us_p50 / rtt.rtt_us_p50 : 0.0},
+      {"slot_over_floor", floor.slot_us_p50 > 0 ? p50 / floor.slot_us_p50 : 0.0},
       {"hop_us_p50", hops},
       {"rss_mb_max", s["rss_mb_max"]},
       {"wall_s", s["wall_s"]}};

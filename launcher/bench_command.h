@@ -15,6 +15,12 @@ struct PingPongBench {
 };
 void bench_dds_pingpong(const Config& config, const PingPongBench& options);
 
+struct SlotFloorBench {
+  int uavs = 3;
+  int slots = 2000;
+};
+void bench_slot_floor(const Config& config, const SlotFloorBench& options);
+
 struct SwarmBench {
   int uavs = 3;
   int slots = 2000;

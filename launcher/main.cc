@@ -142,6 +142,13 @@ int main(int argc, char** argv) {
   pingpong_cmd->add_option("--set", bench_args.sets, "override a config key, e.g. dds.transport=udp");
   pingpong_cmd->add_option("--round-trips", pingpong.round_trips, "round trips to time")
       ->check(CLI::PositiveNumber);
+  SlotFloorBench floor_bench;
+  auto* floor_cmd = bench_cmd->add_subcommand(
+      "slot-floor", "the DDS floor of a lockstep slot: SPEC's message flow over raw Fast DDS");
+  floor_cmd->add_option("--config", bench_args.config_path, "scenario YAML (for dds.*)");
+  floor_cmd->add_option("--set", bench_args.sets, "override a config key, e.g. dds.transport=udp");
+  floor_cmd->add_option("--uavs", floor_bench.uavs, "UAV participants")->check(CLI::Range(1, 1024));
+  floor_cmd->add_option("--slots", floor_bench.slots, "slots to time")->check(CLI::PositiveNumber);
   SwarmBench swarm_bench;
   auto* swarm_bench_cmd = bench_cmd->add_subcommand(
       "swarm", "a lockstep swarm with a scripted policy: slots/s, slot latency, bytes per slot");
@@ -241,6 +248,8 @@ int main(int argc, char** argv) {
       std::cout << "run directory: " << collect.out_dir << "\n";
     } else if (*pingpong_cmd) {
       bench_dds_pingpong(load(bench_args), pingpong);
+    } else if (*floor_cmd) {
+      bench_slot_floor(load(bench_args), floor_bench);
     } else if (*swarm_bench_cmd) {
       bench_swarm(load(bench_args), swarm_bench);
     } else if (*maddpg_cmd) {

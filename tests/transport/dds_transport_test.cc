@@ -20,6 +20,7 @@
 #include "common/transport/dds/intraprocess.h"
 #include "common/transport/dds/outlets.h"
 #include "common/transport/dds/pingpong.h"
+#include "common/transport/dds/slot_floor.h"
 
 namespace skyweave {
 namespace {
@@ -363,6 +364,31 @@ TEST(DdsPingPong, MeasuresRoundTrips) {
   EXPECT_EQ(r.samples, 50);
   EXPECT_GT(r.rtt_us_p50, 0);
   EXPECT_GE(r.rtt_us_p99, r.rtt_us_p50);
+}
+
+// The floor's flow delivers, per slot, one observation to each UAV (its own only), the slot start
+// to the N UAVs and the BS, N statuses to the BS, N actions and one formation to the env; over 10
+// warm-up slots and the timed ones. A slot started early or an answer lost would change a count.
+TEST(DdsSlotFloor, DeliversExactlyTheFlowOfEachSlot) {
+  DdsConfig dds;
+  dds.domain = 100 + getpid() % 100;
+  const int uavs = 3, slots = 40;
+  const SlotFloorResult r = measure_slot_floor(dds, uavs, slots);
+  const long stepped = 10 + slots;
+  EXPECT_EQ(r.slots, slots);
+  EXPECT_EQ(r.observations, uavs * stepped);
+  EXPECT_EQ(r.observations_foreign, 0);
+  EXPECT_EQ(r.slot_starts, (uavs + 1) * stepped);
+  EXPECT_EQ(r.statuses, uavs * stepped);
+  EXPECT_EQ(r.actions, uavs * stepped);
+  EXPECT_EQ(r.formations, stepped);
+  EXPECT_GT(r.slot_us_p50, 0);
+  EXPECT_GE(r.slot_us_p99, r.slot_us_p50);
+}
+
+TEST(DdsSlotFloor, RefusesAnEmptySwarm) {
+  EXPECT_THROW(measure_slot_floor(DdsConfig{}, 0, 10), std::invalid_argument);
+  EXPECT_THROW(measure_slot_floor(DdsConfig{}, 1, 0), std::invalid_argument);
 }
 
 }  // namespace
