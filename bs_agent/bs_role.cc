@@ -57,7 +57,10 @@ void BsRole::maybe_finish(Port& out) {
   }
   msg::Metrics final = final_metrics(run_id_, "bs", rejects_);
   add_counter(final, "formations_on_stale_reports", stale_formations_);
-  if (trainer_) add_counter(final, "maddpg_updates", trainer_->updates());
+  if (trainer_) {
+    add_counter(final, "maddpg_updates", trainer_->updates());
+    add_counter(final, "transitions_skipped", trainer_->skipped());
+  }
   add_sample(final, "report_age_ms", report_age_ms_);
   add_sample(final, "report_age_slots", report_age_slots_);
   out.publish(final);

@@ -51,15 +51,23 @@ std::optional<std::string> Trainer::accept(const msg::Experience& e) {
   for (float a : e.action()) {
     if (std::fabs(a) > 1.0F) return "out_of_range";
   }
-  // UAVs run ahead of the trainer by less than one sync period: a UAV cannot pass a sync point
-  // before the BS has joined every slot up to it.
   const SlotId id{e.episode(), e.slot()};
   if (id < next_) return "stale_slot";
-  if (id.episode != next_.episode) return "future_slot";
-  const std::uint32_t ahead = id.slot - next_.slot;
-  if (ahead >= static_cast<std::uint32_t>(config_.learn.sync_every)) return "future_slot";
-  if (window_.size() <= ahead) window_.resize(ahead + 1);
-  auto& slot = window_[ahead];
+  if (config_.clock.mode == ClockMode::kRealtime) {
+    // Any later slot of a training episode of this run.
+    const int wire = static_cast<int>(id.episode);
+    if (wire >= schedule_.total() || schedule_.at(wire).eval ||
+        id.slot >= static_cast<std::uint32_t>(config_.scenario.episode_slots)) {
+      return "future_slot";
+    }
+  } else {
+    // A UAV cannot pass a sync point before the BS has joined every slot up to it.
+    if (id.episode != next_.episode) return "future_slot";
+    if (id.slot - next_.slot >= static_cast<std::uint32_t>(config_.learn.sync_every)) {
+      return "future_slot";
+    }
+  }
+  auto& slot = window_[id];
   slot.resize(n);
   if (slot[e.uav() - 1]) return "duplicate";
   slot[e.uav() - 1] = e;
@@ -67,10 +75,8 @@ std::optional<std::string> Trainer::accept(const msg::Experience& e) {
 }
 
 bool Trainer::ready() const {
-  if (window_.empty() || window_.front().size() != static_cast<std::size_t>(shapes_.agents)) {
-    return false;
-  }
-  for (const auto& part : window_.front()) {
+  if (window_.empty() || window_.begin()->first != next_) return false;
+  for (const auto& part : window_.begin()->second) {
     if (!part) return false;
   }
   return true;
@@ -78,18 +84,24 @@ bool Trainer::ready() const {
 
 Trainer::Step Trainer::step() {
   const int n = shapes_.agents, od = shapes_.obs_dim, ad = shapes_.act_dim;
-  bool done = false;
+  bool done = false, missed = false;
+  const auto& parts = window_.begin()->second;
   for (int i = 0; i < n; ++i) {
-    const msg::Experience& e = *window_.front()[i];
+    const msg::Experience& e = *parts[static_cast<std::size_t>(i)];
     obs_.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.obs().data(), od);
     act_.segment(i * ad, ad) = Eigen::Map<const Eigen::VectorXf>(e.action().data(), ad);
     reward_(i) = e.reward();
     next_obs_.segment(i * od, od) = Eigen::Map<const Eigen::VectorXf>(e.next_obs().data(), od);
     done = done || e.done();
+    missed = missed || e.missed();
   }
-  window_.pop_front();
-  replay_.add(obs_, act_, reward_, next_obs_, done);
-  if (replay_.size() >= shapes_.warmup_transitions()) {
+  window_.erase(window_.begin());
+  if (missed) {
+    ++skipped_;
+  } else {
+    replay_.add(obs_, act_, reward_, next_obs_, done);
+  }
+  if (!missed && replay_.size() >= shapes_.warmup_transitions()) {
     replay_.sample(replay_rng_, batch_);
     maddpg_.update(batch_);
     ++updates_;
@@ -98,10 +110,12 @@ Trainer::Step Trainer::step() {
   Step result;
   if (done) {
     ++train_episodes_;
-    // No report may be ahead of an episode's end: a UAV acts in the next episode only with the
-    // policy of this sync.
-    window_.clear();
+    // Lockstep: no report may be ahead of an episode's end (a UAV acts in the next episode only
+    // with the policy of this sync); realtime keeps the next episode's.
+    if (config_.clock.mode != ClockMode::kRealtime) window_.clear();
     next_ = next_training_slot();
+    // Slots after the end (an episode the env ended early) never get their turn.
+    window_.erase(window_.begin(), window_.lower_bound(next_));
     result.episode_end = true;
   } else {
     ++next_.slot;

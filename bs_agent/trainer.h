@@ -6,7 +6,13 @@
 // then takes one MADDPG update (every agent: a critic TD step and an actor step) once the replay
 // holds `learn.warmup` transitions (0: one batch). Training slots are counted over the run (g); after
 // transition g - 1 a policy broadcast is due when g is a multiple of `learn.sync_every` or the
-// transition ended an episode (learning.h's sync rule, which the UAVs apply too).
+// transition ended an episode (learning.h's sync rule, which the UAVs apply too). A slot with a
+// part marked missed (realtime: the env hovered the UAV instead) is joined and counted but
+// left out of the replay: it is no transition of the policy that was acted on.
+//
+// Lockstep: the UAVs run ahead of the trainer by less than one sync period, within the episode.
+// Realtime: they do not wait for policies, so reports of any later slot of a training episode of
+// the run are kept until their turn.
 //
 // Its whole state (networks, Adam, replay, sampling generator, counters) goes into one checkpoint
 // payload, so a run resumed at an episode boundary continues bit for bit.
@@ -14,7 +20,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <deque>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -56,6 +62,8 @@ class Trainer {
   std::uint64_t version() const { return version_; }
   int train_episodes() const { return train_episodes_; }
   std::uint64_t updates() const { return updates_; }
+  // Slots joined but left out of training (a part missed).
+  std::uint64_t skipped() const { return skipped_; }
   // The slot whose reports are awaited (waiting_for).
   SlotId next() const { return next_; }
 
@@ -79,10 +87,11 @@ class Trainer {
   std::uint64_t train_slot_ = 0;
   std::uint64_t version_ = 0;
   std::uint64_t updates_ = 0;
+  std::uint64_t skipped_ = 0;  // not in the checkpoint: lockstep never skips
   int train_episodes_ = 0;
   SlotId next_{};
-  // Reports of the slots from next_ on, by slot offset from next_.slot, index i-1.
-  std::deque<std::vector<std::optional<msg::Experience>>> window_;
+  // Reports of the slots from next_ on, by slot, index i-1.
+  std::map<SlotId, std::vector<std::optional<msg::Experience>>> window_;
   // The joint transition step() builds, sized once.
   Eigen::VectorXf obs_, act_, reward_, next_obs_;
 

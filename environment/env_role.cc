@@ -18,7 +18,8 @@ EnvRole::EnvRole(const Config& config, std::string run_id, int episodes, int fir
       first_episode_(first_episode),
       env_(config.scenario),
       learned_(config.scenario.formation.strategy == "learned"),
-      actions_(config.scenario.uavs.count) {}
+      actions_(config.scenario.uavs.count),
+      missed_(config.scenario.uavs.count, false) {}
 
 void EnvRole::start(Port& out) {
   run_start_ns_ = out.now();
@@ -31,6 +32,7 @@ void EnvRole::start(Port& out) {
 void EnvRole::start_episode() {
   env_.reset();
   have_formation_ = false;
+  missed_.assign(missed_.size(), false);
   plan_ = schedule_.at(episode_);
   stats_ = begin_episode(plan_.train_episode, config_.scenario.uavs.count);
 }
@@ -80,6 +82,7 @@ void EnvRole::publish_observations(bool done, Port& out) {
     o.reward(w.last[i].reward);
     o.done(done);
     o.next_hop(static_cast<std::uint16_t>(w.formation.next_hop(uav)));
+    o.missed(missed_[i]);
     if (features) o.features() = observation_features(config_.scenario, w, uav);
     out.publish(o);
   }
@@ -162,8 +165,9 @@ void EnvRole::step(Port& out) {
   // Only a formation decided for this very slot counts as a change of Phi at this slot.
   const bool changed = formation_ && formation_->changed() && id.slot > 0;
   std::vector<Action> actions(n);
-  std::vector<msg::ActionSource> sources(n, msg::ActionSource::SCRIPT);
+  std::vector<msg::ActionSource> sources(n, msg::ActionSource::HOVER);
   for (int i = 0; i < n; ++i) {
+    missed_[i] = !actions_[i].has_value();
     if (actions_[i]) {
       actions[i] = {actions_[i]->ax(), actions_[i]->ay()};
       sources[i] = actions_[i]->source();

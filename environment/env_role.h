@@ -65,6 +65,7 @@ class EnvRole final : public Role {
   EpisodePlan plan_;
   EpisodeStats stats_;
   std::vector<std::optional<msg::UavAction>> actions_;  // this slot's, index i-1
+  std::vector<bool> missed_;  // whether the last step lacked UAV i's action (Observation.missed)
   std::optional<msg::FormationUpdate> formation_;        // this slot's, as it arrived
   std::optional<Formation> checked_formation_;           // the same, read and checked once
   msg::FormationUpdate last_formation_;                  // realtime fallback and scores

@@ -137,6 +137,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
   summary.error = error;
   summary.report_age_ms = percentiles(samples_["report_age_ms"]);
   summary.report_age_slots = percentiles(samples_["report_age_slots"]);
+  summary.policy_lag_slots = percentiles(samples_["policy_lag_slots"]);
   for (const auto& [name, values] : samples_) {
     if (!name.starts_with(kHopLatencyPrefix)) continue;
     if (auto p = percentiles(values)) summary.hop_latency_us[name.substr(kHopLatencyPrefix.size())] = *p;
@@ -147,6 +148,8 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
       if (name.starts_with(kRejected)) summary.rejected[name.substr(kRejected.size())] += value;
       if (name == "rss_kb") summary.rss_mb_max = std::max(summary.rss_mb_max, value / 1024.0);
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
+      if (name == "maddpg_updates") summary.maddpg_updates += value;
+      if (name == "transitions_skipped") summary.transitions_skipped += value;
       if (name == "stepping_us" && options_.mode == "swarm") summary.stepping_s = value / 1e6;
       // topic.NAME.messages / topic.NAME.bytes, NAME itself containing a '/'.
       if (name.starts_with(kTopic)) {

@@ -79,7 +79,9 @@ void UavRole::maybe_finish(Port& out) {
   // Over DDS the end of run may overtake the terminal observation (another topic): the last
   // transition still goes to the BS first.
   if (!run_ended_ || transition_) return;
-  out.publish(final_metrics(run_id_, name(), rejects_));
+  msg::Metrics final = final_metrics(run_id_, name(), rejects_);
+  if (copy_) add_sample(final, "policy_lag_slots", policy_lag_slots_);
+  out.publish(final);
   finished_ = true;
 }
 
@@ -106,6 +108,7 @@ void UavRole::on_observation(const msg::Observation& o, Port& out) {
   // A terminal observation ends a training episode of a learning run, never starts one.
   if (o.done() && (!learning || id.slot == 0 || !training())) return rejects_.reject("out_of_range");
   last_ = id;
+  if (pending_) abandon_pending();
   if (id.slot == 0) begin_episode(id.episode);
   if (training() && transition_) send_experience(o, out);
   if (o.done()) return;
@@ -142,6 +145,7 @@ void UavRole::send_experience(const msg::Observation& next, Port& out) {
   e.reward(static_cast<float>(next.reward()));
   e.next_obs() = next.features();
   e.done(next.done());
+  e.missed(!transition_->sent || next.missed());
   e.sent_ns(static_cast<std::uint64_t>(out.now()));
   out.publish(e, PublishOptions{report_delay_ms()});
   transition_.reset();
@@ -171,23 +175,50 @@ std::uint64_t UavRole::needed_policy() const {
   return training() ? sync_point(train_slot_, episode_start_, config_.learn.sync_every) : train_slot_;
 }
 
-void UavRole::try_act(Port& out) {
-  if (!pending_) return;
-  if (copy_) {
-    const std::uint64_t need = needed_policy();
-    if (copy_->tag() != need) {
-      const auto it = policies_.find(need);
-      if (it == policies_.end()) return;  // lockstep: the BS has not trained that far yet
+bool UavRole::load_policy() {
+  if (config_.clock.mode == ClockMode::kRealtime) {
+    // The newest there is; one that does not fit gives way to the next newest.
+    while (!policies_.empty()) {
+      const auto newest = std::prev(policies_.end());
       try {
-        copy_->load(it->second);
+        copy_->load(newest->second);
+        policies_.clear();
       } catch (const std::invalid_argument&) {
         rejects_.reject("bad_policy");
-        policies_.erase(it);
-        return;
+        policies_.erase(newest);
       }
-      policies_.erase(policies_.begin(), std::next(it));
     }
+    return copy_->tag().has_value();
   }
+  const std::uint64_t need = needed_policy();
+  if (copy_->tag() == need) return true;
+  const auto it = policies_.find(need);
+  if (it == policies_.end()) return false;
+  try {
+    copy_->load(it->second);
+  } catch (const std::invalid_argument&) {
+    rejects_.reject("bad_policy");
+    policies_.erase(it);
+    return false;
+  }
+  policies_.erase(policies_.begin(), std::next(it));
+  return true;
+}
+
+void UavRole::abandon_pending() {
+  // Its slot still belongs to the BS's training, as a transition the env did not apply.
+  if (training()) {
+    transition_ = Transition{pending_->slot, std::move(pending_->features),
+                             std::vector<float>(static_cast<std::size_t>(shapes_.act_dim), 0.0F),
+                             false};
+  }
+  proposals_.erase(proposals_.begin(), proposals_.upper_bound(pending_->slot));
+  pending_.reset();
+}
+
+void UavRole::try_act(Port& out) {
+  if (!pending_) return;
+  if (copy_ && !load_policy()) return;  // the BS has not trained that far yet (or sent nothing)
   Pending& p = *pending_;
   if (!p.planned) plan(p, out);
   const Algo algo = config_.learn.algo;
@@ -291,7 +322,9 @@ void UavRole::send_action(const Pending& p, const std::vector<float>& executed,
     action.bo_ay(static_cast<float>(p.bo.ay));
   }
   out.publish(action);
-  if (training()) transition_ = Transition{p.slot, p.features, executed};
+  if (!training()) return;
+  transition_ = Transition{p.slot, p.features, executed};
+  if (copy_) policy_lag_slots_.push_back(static_cast<double>(train_slot_ - *copy_->tag()));
 }
 
 void UavRole::on_formation(const msg::FormationUpdate& f) {
@@ -312,6 +345,8 @@ void UavRole::on_policy(const msg::Policy& p, Port& out) {
     return rejects_.reject("non_finite");
   }
   if (copy_->tag() && p.slot() <= *copy_->tag()) return rejects_.reject("stale_slot");
+  // The BS trains only slots this UAV reported: a later tag is no policy of this run's.
+  if (p.slot() > train_slot_) return rejects_.reject("future_slot");
   if (policies_.count(p.slot())) return rejects_.reject("duplicate");
   policies_.emplace(p.slot(), p);
   try_act(out);
@@ -357,7 +392,11 @@ double UavRole::report_delay_ms() {
 }
 
 std::string UavRole::waiting_for() const {
-  if (pending_ && copy_ && copy_->tag() != needed_policy()) {
+  if (pending_ && copy_ && config_.clock.mode == ClockMode::kRealtime && !copy_->tag()) {
+    return "the first policy from bs";
+  }
+  if (pending_ && copy_ && config_.clock.mode != ClockMode::kRealtime &&
+      copy_->tag() != needed_policy()) {
     return "the policy for training slot " + std::to_string(needed_policy()) + " from bs";
   }
   if (pending_) {

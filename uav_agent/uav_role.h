@@ -11,7 +11,10 @@
 //              Q_i(o, a_i, a_-i), a_-i the peers' proposed actor actions.
 // Learning runs also send, once the next observation has completed it, the slot's transition
 // (o_i, a_i, r_i, o'_i, done) to the BS, and in lockstep wait for the policy version
-// learning.h's sync rule names before acting.
+// learning.h's sync rule names before acting. In realtime they act at once with the newest policy
+// they hold (waiting only for the first), and a slot whose observation is overtaken by the next
+// before the UAV could act (the first policy or a peer's proposal still out) goes to the BS
+// marked missed, as does one whose action the env did not apply (Observation.missed).
 //
 // The status report is held back by the emulated latency of the UAV's hop path in the formation
 // in force (`latency.u2b_ms` direct, plus `latency.u2u_ms` per relay hop, plus uniform jitter in
@@ -67,6 +70,7 @@ class UavRole final : public Role {
     SlotId slot;
     std::vector<float> obs;
     std::vector<float> action;
+    bool sent = true;  // false: overtaken before the UAV acted (realtime)
   };
 
   void on_observation(const msg::Observation& o, Port& out);
@@ -78,6 +82,10 @@ class UavRole final : public Role {
   void send_experience(const msg::Observation& next, Port& out);
   void send_status(const msg::Observation& o, Port& out);
   void try_act(Port& out);
+  // Realtime: the pending slot's observation was overtaken by the next one.
+  void abandon_pending();
+  // Loads the policy the action of this slot needs; false while it has not arrived.
+  bool load_policy();
   void plan(Pending& p, Port& out);
   // Sends the better candidate; false while a peer's proposal is missing.
   bool arbitrate(const Pending& p, Port& out);
@@ -111,6 +119,7 @@ class UavRole final : public Role {
   Rng explore_;
   std::uint64_t train_slot_ = 0;     // g of the current training slot
   std::uint64_t episode_start_ = 0;  // g at the start of the current training episode
+  std::vector<double> policy_lag_slots_;  // per training action: g minus the policy's sync point
   std::optional<Pending> pending_;
   std::optional<Transition> transition_;
   std::map<SlotId, std::vector<std::optional<msg::Proposal>>> proposals_;  // by slot, index j-1

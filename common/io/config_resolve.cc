@@ -152,24 +152,11 @@ void resolve_learned_formation(ConfigDraft& d) {
   }
 }
 
-// Training keeps the roles in step through the policy sync and joins every slot's reports; in
-// realtime a late or lost report would leave a slot unjoined. Not supported yet: say so up front.
-void check_training_clock(const ConfigDraft& d) {
-  const LearnConfig& l = d.config.learn;
-  if (l.learns() && d.config.clock.mode == ClockMode::kRealtime) {
-    config_fail(d.origins.at("clock.mode"), "clock.mode",
-                std::string("realtime does not go with learn.algo ") + algo_name(l.algo) +
-                    " (learning runs are lockstep)",
-                "lockstep");
-  }
-}
-
 }  // namespace
 
 Config resolve_config(ConfigDraft draft) {
   check_area(draft);
   resolve_learned_formation(draft);
-  check_training_clock(draft);
   check_inside(draft.config.scenario.area, draft.bs_position);
   std::vector<Vec2> start = resolve_uav_start(draft);
   std::vector<GroundUser> gus = resolve_gus(draft);

@@ -69,6 +69,9 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["rejected"] = nlohmann::json::object();
   for (const auto& [reason, n] : run.rejected) j["rejected"][reason] = n;
   j["formations_on_stale_reports"] = run.formations_on_stale_reports;
+  j["maddpg_updates"] = run.maddpg_updates;
+  j["transitions_skipped"] = run.transitions_skipped;
+  j["policy_lag_slots"] = to_json(run.policy_lag_slots);
   if (run.error) j["error"] = *run.error;
   return j.dump(2) + "\n";
 }

@@ -40,6 +40,12 @@ struct RunSummary {
   // Rejected samples by reason, summed over the processes.
   std::map<std::string, std::uint64_t> rejected;
   std::uint64_t formations_on_stale_reports = 0;
+  // Learning runs: the BS's MADDPG updates, the slots it left out of training (realtime: a UAV's
+  // action not applied) and, per training action, how many training slots the UAV's policy lagged
+  // behind (lockstep: less than learn.sync_every; null without learning).
+  std::uint64_t maddpg_updates = 0;
+  std::uint64_t transitions_skipped = 0;
+  std::optional<Percentiles> policy_lag_slots;
   // Set when the run failed: the summary of what it finished, and why it stopped.
   std::optional<std::string> error;
 };

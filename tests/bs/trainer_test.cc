@@ -187,6 +187,54 @@ TEST(Trainer, PolicyIsTaggedAndStartsAtTheSeededInit) {
   EXPECT_NE(later.actor(), p1.actor());
 }
 
+TEST(Trainer, RealtimeKeepsLaterReportsUntilTheirTurn) {
+  // UAVs do not wait for policies in realtime: reports from beyond the sync period and from the
+  // next training episode arrive before the trainer is there (lockstep rejects both).
+  const Config lockstep = config(), realtime = config("clock:\n  mode: realtime\n");
+  Trainer l(lockstep, 2), t(realtime, 2);
+  EXPECT_EQ(l.accept(report(0, 5, 1)), "future_slot");  // sync_every 3
+  EXPECT_EQ(l.accept(report(1, 0, 1)), "future_slot");
+  EXPECT_EQ(t.accept(report(0, 5, 1)), std::nullopt);
+  EXPECT_EQ(t.accept(report(1, 0, 1)), std::nullopt);
+  EXPECT_EQ(t.accept(report(1, 0, 2)), std::nullopt);
+  EXPECT_EQ(t.accept(report(2, 0, 1)), "future_slot");  // the run has 2 training episodes
+  EXPECT_EQ(t.accept(report(0, 200, 1)), "future_slot");  // episode.slots 200
+  EXPECT_FALSE(t.ready());  // slot 0 of episode 0 is not in
+  feed_episode(t, 0, 2);    // episode 0 ends at slot 1: the kept slot 5 is never its turn
+  EXPECT_EQ(t.next(), (SlotId{1, 0}));
+  EXPECT_TRUE(t.ready());   // episode 1's first slot was kept across the episode's end
+  t.step();
+  EXPECT_EQ(t.next(), (SlotId{1, 1}));
+}
+
+TEST(Trainer, SlotWithAMissedPartIsLeftOutOfTraining) {
+  const Config c = config("clock:\n  mode: realtime\n");
+  Trainer t(c, 1), reference(c, 1);
+  for (std::uint32_t s = 0; s < 4; ++s) feed(t, 0, s);  // batch 4: one update
+  for (std::uint32_t s = 0; s < 4; ++s) feed(reference, 0, s);
+  ASSERT_EQ(t.updates(), 1U);
+  msg::Experience missed = report(0, 4, 2);
+  missed.missed(true);
+  ASSERT_EQ(t.accept(report(0, 4, 1)), std::nullopt);
+  ASSERT_EQ(t.accept(missed), std::nullopt);
+  ASSERT_TRUE(t.ready());
+  t.step();
+  EXPECT_EQ(t.skipped(), 1U);
+  EXPECT_EQ(t.updates(), 1U);     // no update without a new transition
+  EXPECT_EQ(t.train_slot(), 5U);  // but the slot is counted: the sync rule stays the UAVs'
+  // Slot 5 then trains as the reference trains the same reports as its slot 4: the skipped slot
+  // left the replay and the sampling generator as they were.
+  feed(t, 0, 5);
+  msg::Experience r1 = report(0, 5, 1), r2 = report(0, 5, 2);
+  r1.slot(4);
+  r2.slot(4);
+  ASSERT_EQ(reference.accept(r1), std::nullopt);
+  ASSERT_EQ(reference.accept(r2), std::nullopt);
+  reference.step();
+  EXPECT_EQ(t.updates(), 2U);
+  EXPECT_EQ(t.policy(1, "r").actor(), reference.policy(1, "r").actor());
+}
+
 TEST(Trainer, BoMaddpgPolicyCarriesTheCritic) {
   const Config c = parse_config(
       "uavs:\n  count: 2\nlearn:\n  algo: bo_maddpg\n  actor_hidden: [8]\n  critic_hidden: [8]\n", "b.yaml");

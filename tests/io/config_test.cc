@@ -164,11 +164,11 @@ TEST(Config, LearnAndBoKeys) {
             "layered, joint, bo_maddpg)");
 }
 
-TEST(Config, LearningRunsAreLockstep) {
-  EXPECT_EQ(error_of("clock:\n  mode: realtime\nlearn:\n  algo: layered\n"),
-            "config error: s.yaml:2: clock.mode: realtime does not go with learn.algo layered "
-            "(learning runs are lockstep) (allowed: lockstep)");
-  EXPECT_EQ(error_of("clock:\n  mode: realtime\nlearn:\n  algo: none\n"), "");
+TEST(Config, LearningRunsTakeEitherClock) {
+  for (const char* algo : {"none", "bo", "layered", "joint", "bo_maddpg"}) {
+    EXPECT_EQ(error_of(std::string("clock:\n  mode: realtime\nlearn:\n  algo: ") + algo + "\n"), "")
+        << algo;
+  }
 }
 
 TEST(Config, JointMaddpgTakesTheLearnedFormation) {

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <cstdlib>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "tests/launcher/cli_util.h"
@@ -87,6 +89,66 @@ TEST(LearningSwarm, KilledAfterACheckpointAndResumedEndsIdentical) {
   // The resumed run's summary covers the whole run.
   const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
   EXPECT_EQ(summary["episodes"], 6) << summary.dump();
+}
+
+// Training slots of slots.csv (no evaluation here) with at least one UAV's row "hover": the env
+// applied no action of that UAV, so the BS must have left exactly these out of training.
+int slots_with_a_hover(const std::string& csv) {
+  std::set<std::string> slots;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (!line.ends_with(",hover")) continue;
+    const auto second = line.find(',', line.find(',') + 1);
+    slots.insert(line.substr(0, second));  // "episode,slot"
+  }
+  return static_cast<int>(slots.size());
+}
+
+std::string realtime_args(const std::string& algo) {
+  return "--config " + kPaper + " --uavs 3 --seed 7 --algo " + algo +
+         " --episodes 2 --set episode.slots=30 --set learn.batch=16 --set learn.sync_every=5 "
+         "--set learn.actor_hidden=[16,16] --set learn.critic_hidden=[16,16] "
+         "--set clock.mode=realtime --set clock.slot_ms=20 --set latency.u2b_ms=50 "
+         "--set learn.checkpoint_every=0";
+}
+
+TEST(LearningRealtime, SimShowsTheReportLatencyInThePolicyLag) {
+  // Virtual time: deterministic, and every action is in time (none skipped). The experience
+  // reports come 50 ms = 2.5 slots late, so at a sync point the UAVs act with an older policy
+  // than lockstep's, whose lag stays below learn.sync_every.
+  const fs::path dir = scratch("learning-realtime-sim");
+  const std::string args = realtime_args("layered");
+  ASSERT_EQ(run_skyweave("sim " + args + " --out " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(run_skyweave("sim " + args + " --out " + (dir / "b").string()).exit_code, 0);
+  ASSERT_EQ(run_skyweave("sim " + args + " --set clock.mode=lockstep --out " +
+                         (dir / "lockstep").string()).exit_code, 0);
+  for (const char* f : {"episodes.csv", "slots.csv"}) {
+    EXPECT_TRUE(read_file(dir / "a" / f) == read_file(dir / "b" / f)) << f;
+  }
+  const auto rt = nlohmann::json::parse(read_file(dir / "a" / "summary.json"));
+  const auto ls = nlohmann::json::parse(read_file(dir / "lockstep" / "summary.json"));
+  EXPECT_EQ(rt["transitions_skipped"], 0) << rt.dump();
+  EXPECT_EQ(rt["maddpg_updates"], 2 * 30 - 16 + 1) << rt.dump();  // from the 16th transition on
+  EXPECT_EQ(ls["maddpg_updates"], 2 * 30 - 16 + 1) << ls.dump();
+  EXPECT_LE(ls["policy_lag_slots"]["p99"].get<double>(), 4.0) << ls.dump();
+  EXPECT_GT(rt["policy_lag_slots"]["p99"].get<double>(), 4.0) << rt.dump();
+  EXPECT_GE(rt["report_age_slots"]["p50"].get<double>(), 2.0) << rt.dump();
+}
+
+TEST(LearningRealtime, SwarmTrainsOnTheSlotsWhoseActionsWereApplied) {
+  // Real time over Fast DDS: an action after its slot's deadline hovers the UAV, and that slot
+  // leaves training; how many is up to the machine, but the BS's count must match slots.csv.
+  const fs::path dir = scratch("learning-realtime-swarm");
+  const auto run = run_skyweave("swarm " + realtime_args("bo_maddpg") + " --out " + (dir / "r").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto s = nlohmann::json::parse(read_file(dir / "r" / "summary.json"));
+  const int skipped = s["transitions_skipped"].get<int>();
+  EXPECT_EQ(skipped, slots_with_a_hover(read_file(dir / "r" / "slots.csv"))) << s.dump();
+  EXPECT_EQ(s["maddpg_updates"].get<int>(), std::max(0, 2 * 30 - skipped - 16 + 1)) << s.dump();
+  EXPECT_GE(s["report_age_ms"]["p50"].get<double>(), 50.0) << s.dump();
+  EXPECT_TRUE(s["policy_lag_slots"].is_object()) << s.dump();
 }
 
 }  // namespace

@@ -31,13 +31,14 @@ class FakePort : public Port {
   std::vector<Message> sent;
 };
 
-Config config(const std::string& algo) {
+Config config(const std::string& algo, const std::string& extra = "") {
   // One hidden unit per network, no exploration noise: the actions are known in closed form.
   return parse_config("uavs:\n  count: 2\nlearn:\n  algo: " + algo +
                           "\n  actor_hidden: [1]\n  critic_hidden: [1]\n  sync_every: 3\n"
-                          "  noise_sigma: 0\n  epsilon: 0\n",
+                          "  noise_sigma: 0\n  epsilon: 0\n" + extra,
                       "uav_learning_test.yaml");
 }
+const std::string kRealtime = "clock:\n  mode: realtime\n";
 
 // features[0] = 0.4 + 0.1 slot drives the actor; the rest are filler.
 std::vector<float> features(std::uint32_t slot) {
@@ -95,6 +96,15 @@ msg::Policy policy(std::uint64_t tag, const std::string& run = "r", float critic
   p.slot(tag);
   p.actor() = learn::mlp_to_floats(actor());
   p.critic() = learn::mlp_to_floats(critic(critic_sign));
+  return p;
+}
+
+// The same with the actor's first output weight negated: a_x = -tanh(0.5 h).
+msg::Policy flipped_policy(std::uint64_t tag) {
+  msg::Policy p = policy(tag);
+  learn::Mlp a = actor();
+  a.weight(1)(0, 0) = -0.5F;
+  p.actor() = learn::mlp_to_floats(a);
   return p;
 }
 
@@ -302,6 +312,72 @@ TEST(UavLearning, PolicyOfTheWrongShapeIsNotLoaded) {
   EXPECT_TRUE(port.all<msg::UavAction>().empty());
   uav.on_message(policy(0), port);  // the right one, same tag: now it acts
   EXPECT_EQ(port.all<msg::UavAction>().size(), 1U);
+}
+
+TEST(UavLearning, RealtimeActsAtOnceWithTheNewestPolicyItHolds) {
+  const Config c = config("layered", kRealtime);
+  UavRole uav(c, "r", 1, "hover", 1);
+  FakePort port;
+  uav.on_message(observation(0, 0), port);
+  EXPECT_TRUE(port.all<msg::UavAction>().empty());  // the first policy is still out
+  uav.on_message(policy(0), port);
+  ASSERT_EQ(port.all<msg::UavAction>().size(), 1U);
+  uav.on_message(observation(0, 1), port);
+  uav.on_message(observation(0, 2), port);
+  // Slot 3's sync point is 3 (lockstep waits for that policy): realtime acts with tag 0.
+  port.sent.clear();
+  uav.on_message(observation(0, 3), port);
+  auto actions = port.all<msg::UavAction>();
+  ASSERT_EQ(actions.size(), 1U);
+  EXPECT_NEAR(actions[0].ax(), ax_at(3), 1e-6);
+  EXPECT_EQ(port.all<msg::Experience>().at(0).missed(), false);
+  uav.on_message(flipped_policy(6), port);  // beyond the 3 slots reported so far: refused
+  uav.on_message(policy(3), port);
+  uav.on_message(flipped_policy(3), port);  // same tag again: a duplicate, not used
+  port.sent.clear();
+  uav.on_message(observation(0, 4), port);
+  actions = port.all<msg::UavAction>();
+  ASSERT_EQ(actions.size(), 1U);
+  EXPECT_NEAR(actions[0].ax(), ax_at(4), 1e-6);
+  port.sent.clear();
+  uav.on_message(flipped_policy(4), port);  // newer than tag 3: used from the next slot on
+  uav.on_message(observation(0, 5), port);
+  actions = port.all<msg::UavAction>();
+  ASSERT_EQ(actions.size(), 1U);
+  EXPECT_NEAR(actions[0].ax(), -ax_at(5), 1e-6);
+}
+
+TEST(UavLearning, RealtimeSlotOvertakenBeforeActingGoesToTheBsAsMissed) {
+  const Config c = config("bo_maddpg", kRealtime);
+  UavRole uav(c, "r", 1, "hover", 1);
+  FakePort port;
+  uav.on_message(policy(0), port);
+  uav.on_message(observation(0, 0), port);
+  EXPECT_EQ(port.all<msg::Proposal>().size(), 1U);
+  EXPECT_TRUE(port.all<msg::UavAction>().empty());  // the peer's proposal is out
+  uav.on_message(observation(0, 1), port);            // the env went on without slot 0's action
+  auto experiences = port.all<msg::Experience>();
+  ASSERT_EQ(experiences.size(), 1U);
+  EXPECT_EQ(experiences[0].slot(), 0U);
+  EXPECT_TRUE(experiences[0].missed());
+  EXPECT_EQ(experiences[0].action(), (std::vector<float>{0.0F, 0.0F}));
+  EXPECT_EQ(experiences[0].obs(), features(0));
+  EXPECT_EQ(experiences[0].next_obs(), features(1));
+  uav.on_message(peer_proposal(0), port);  // too late for slot 0
+  EXPECT_TRUE(port.all<msg::UavAction>().empty());
+  uav.on_message(peer_proposal(1), port);
+  const auto actions = port.all<msg::UavAction>();
+  ASSERT_EQ(actions.size(), 1U);
+  EXPECT_EQ(actions[0].slot(), 1U);
+  // The env did not apply it after all (it came after the deadline): that slot is missed too.
+  port.sent.clear();
+  msg::Observation late = observation(0, 2);
+  late.missed(true);
+  uav.on_message(late, port);
+  experiences = port.all<msg::Experience>();
+  ASSERT_EQ(experiences.size(), 1U);
+  EXPECT_EQ(experiences[0].slot(), 1U);
+  EXPECT_TRUE(experiences[0].missed());
 }
 
 }  // namespace

@@ -95,10 +95,7 @@ class EnvSide {
       started_ = Clock::now();
       if (slot == kWarmUp) timed_from_ = started_;
     }
-    msg::SlotStart s;
-    s.run_id("floor");
-    s.slot(slot);
-    session_.write(slot_out_, Message(s));
+    // The observations first, as the env writes them: they start the slot's critical path.
     for (int i = 0; i < uavs_; ++i) {
       msg::Observation o;
       o.run_id("floor");
@@ -106,6 +103,10 @@ class EnvSide {
       o.slot(slot);
       session_.write(observation_out_[static_cast<std::size_t>(i)], Message(o));
     }
+    msg::SlotStart s;
+    s.run_id("floor");
+    s.slot(slot);
+    session_.write(slot_out_, Message(s));
   }
 
   DdsSession& session_;

@@ -3,8 +3,8 @@
 //
 // Participants env, bs and uav 1..N in this process (intraprocess delivery off, as in the
 // ping-pong: every sample goes through the transport of `dds.transport`), with this project's QoS
-// and partitions. Per slot: the env writes skyweave/slot (read by the BS and every UAV) and one
-// observation per UAV, each into its UAV's partition; UAV i answers its observation with a status
+// and partitions. Per slot: the env writes one observation per UAV, each into its UAV's partition,
+// then skyweave/slot (read by the BS and every UAV), in the env role's order; UAV i answers its observation with a status
 // (to the BS) and an action (to the env); the BS answers the N-th status with a formation (to the
 // env); the env starts the next slot once it holds N actions and the formation. Every answer is
 // written on the Fast DDS listener thread that took the sample; samples carry only their slot and
