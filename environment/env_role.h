@@ -2,8 +2,8 @@
 // UAV's observation, collects the UAVs' actions and the BS's formation for that slot, steps the
 // model and publishes the slot's rows on the metrics topic.
 // lockstep: steps when every action and the formation of the slot are in; realtime: steps at the
-// slot deadline (`clock.slot_ms`) with what arrived (a missing action = hover, a missing formation
-// = the last one).
+// slot deadline (`clock.slot_ms`) with what arrived (a missing action = hover, which the UAV's
+// next observation reports as missed; a missing formation = the last one).
 #pragma once
 
 #include <optional>
