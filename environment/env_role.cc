@@ -1,5 +1,6 @@
 #include "environment/env_role.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/formation/learned.h"
@@ -19,7 +20,8 @@ EnvRole::EnvRole(const Config& config, std::string run_id, int episodes, int fir
       env_(config.scenario),
       learned_(config.scenario.formation.strategy == "learned"),
       actions_(config.scenario.uavs.count),
-      missed_(config.scenario.uavs.count, false) {}
+      missed_(config.scenario.uavs.count, false),
+      rows_per_sample_(std::clamp(1024 / config.scenario.uavs.count, 1, 64)) {}
 
 void EnvRole::start(Port& out) {
   run_start_ns_ = out.now();
@@ -176,18 +178,20 @@ void EnvRole::step(Port& out) {
   env_.step(actions);
   record_slot(env_.state(), changed, stats_);
 
-  const msg::Metrics rows = slot_rows(id, sources);
-  slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
   // Evaluation episodes stay out of slots.csv, whose episodes are episodes.csv's.
-  const bool rows_wanted = !plan_.eval;
+  if (!plan_.eval) add_slot_rows(id, sources);
+  slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
   if (!env_.episode_over()) {
     // The next slot first: the rows go to the launcher only, off the slot's critical path (they
     // still leave in slot order on the one metrics writer).
     begin_slot(out);
-    if (rows_wanted) out.publish(rows);
+    const auto rows_per_slot = static_cast<std::size_t>(n);
+    if (rows_.rows().size() >= rows_per_slot * static_cast<std::size_t>(rows_per_sample_)) {
+      publish_rows(out);
+    }
     return;
   }
-  if (rows_wanted) out.publish(rows);
+  publish_rows(out);  // before the episode's row: the collector writes the episode then
   // The terminal observation completes the UAVs' last transitions of a training episode.
   if (config_.learn.learns() && !plan_.eval) publish_observations(true, out);
   finish_episode(env_.state(), stats_);
@@ -217,16 +221,18 @@ void EnvRole::form_from_actions() {
   checked_formation_ = d.formation;
 }
 
-msg::Metrics EnvRole::slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources) const {
+void EnvRole::add_slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources) {
   const FormationScores scores = have_formation_ ? read_scores(last_formation_) : FormationScores{};
-  msg::Metrics rows;
-  rows.run_id() = run_id_;
-  rows.source() = "env";
-  rows.kind(msg::MetricsKind::SLOT);
-  rows.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
-  rows.slot(id.slot);
+  if (rows_.rows().empty()) {
+    rows_.run_id() = run_id_;
+    rows_.source() = "env";
+    rows_.kind(msg::MetricsKind::SLOT);
+    rows_.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
+    rows_.slot(id.slot);
+  }
   for (int i = 1; i <= config_.scenario.uavs.count; ++i) {
     msg::SlotRow row = slot_row(env_.state(), i, scores, sources[i - 1]);
+    row.slot(id.slot);
     if (const auto& a = actions_[i - 1]) {  // BO-MADDPG's candidates, for decisions.csv
       row.actor_ax(a->actor_ax());
       row.actor_ay(a->actor_ay());
@@ -235,9 +241,14 @@ msg::Metrics EnvRole::slot_rows(SlotId id, const std::vector<msg::ActionSource>&
       row.q_actor(a->q_actor());
       row.q_bo(a->q_bo());
     }
-    rows.rows().push_back(row);
+    rows_.rows().push_back(row);
   }
-  return rows;
+}
+
+void EnvRole::publish_rows(Port& out) {
+  if (rows_.rows().empty()) return;
+  out.publish(rows_);
+  rows_.rows().clear();
 }
 
 void EnvRole::end_run(Port& out) {

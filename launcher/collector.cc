@@ -1,6 +1,7 @@
 #include "launcher/collector.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "common/io/csv.h"
 #include "common/protocol/metrics.h"
@@ -56,17 +57,20 @@ void Collector::on_message(const Message& m, Port&) {
 }
 
 void Collector::on_slot_rows(const msg::Metrics& m) {
+  // Every UAV's row of one or more consecutive slots, each row naming its slot.
+  std::optional<std::uint32_t> slot;
   for (const msg::SlotRow& row : m.rows()) {
+    if (row.slot() != slot) ++slots_;
+    slot = row.slot();
     const SlotRecord record = slot_record(row);
-    append_slot_row(static_cast<int>(m.episode()), static_cast<int>(m.slot()), record, rows_);
+    append_slot_row(static_cast<int>(m.episode()), static_cast<int>(row.slot()), record, rows_);
     if (decisions_csv_) {
-      append_decision_row(static_cast<int>(m.episode()), static_cast<int>(m.slot()), record,
+      append_decision_row(static_cast<int>(m.episode()), static_cast<int>(row.slot()), record,
                           {row.actor_ax(), row.actor_ay(), row.bo_ax(), row.bo_ay(), row.q_actor(),
                            row.q_bo()},
                           decisions_);
     }
   }
-  ++slots_;
 }
 
 void Collector::on_episode(const msg::Metrics& m) {

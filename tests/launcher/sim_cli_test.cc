@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "tests/launcher/cli_util.h"
@@ -53,6 +54,30 @@ std::vector<std::string> fields(const std::string& line) {
     }
   }
   return out;
+}
+
+TEST(SimCli, SlotsCsvHasEveryUavRowOfEverySlotInOrder) {
+  // 150 slots of 3 UAVs reach the collector as SLOT samples of up to 64 slots each (env_role.h):
+  // the rows must still read episode, slot, uav in order, every slot once, nothing lost between
+  // samples. Hovering delivers little, so no episode ends early.
+  const fs::path dir = scratch("slot-rows");
+  const auto r = run_skyweave("sim --config " + kPaper + " --episodes 2 --set episode.slots=150 "
+                              "--policy hover --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream in(read_file(dir / "run" / "slots.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> got, want;
+  while (std::getline(in, line)) {
+    const auto f = fields(line);
+    got.push_back(f.at(0) + "," + f.at(1) + "," + f.at(2));
+  }
+  for (int e = 0; e < 2; ++e) {
+    for (int t = 0; t < 150; ++t) {
+      for (int u = 1; u <= 3; ++u) want.push_back(std::to_string(e) + "," + std::to_string(t) + "," + std::to_string(u));
+    }
+  }
+  EXPECT_EQ(got, want);
 }
 
 TEST(SimCli, HoverSlotSensesTheClosedFormBitsAndSpendsHoverEnergy) {
