@@ -48,7 +48,6 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   config.clock.mode = ClockMode::kLockstep;
 
   const PingPongResult rtt = measure_pingpong(config.dds, 1000);
-  const SlotFloorResult floor = measure_slot_floor(config.dds, o.uavs, o.slots);
   const bool temporary = o.out_dir.empty();
   const fs::path dir = temporary ? fs::temp_directory_path() /
                                        ("skyweave-bench-" + std::to_string(::getpid()))
@@ -60,6 +59,8 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   swarm.discovery_timeout_s = 120.0;
   run_swarm(config, swarm);
 
+  // After the swarm: its N + 2 participants in this process would count in the launcher's peak RSS.
+  const SlotFloorResult floor = measure_slot_floor(config.dds, o.uavs, o.slots);
   std::ifstream in(dir / "summary.json");
   const auto s = nlohmann::json::parse(in);
   const double slots = s["episodes"].get<int>() > 0 ? o.slots : 0;
