@@ -254,6 +254,7 @@ void EnvRole::publish_rows(Port& out) {
 void EnvRole::end_run(Port& out) {
   msg::Metrics final = final_metrics(run_id_, "env", rejects_);
   add_sample(final, "slot_latency_us", slot_latency_us_);
+  add_counter(final, "slots_stepped", slot_latency_us_.size());  // evaluation slots included
   // Time from the first slot to the last, without discovery: what slots/s benchmarks divide by.
   add_counter(final, "stepping_us", static_cast<std::uint64_t>((out.now() - run_start_ns_) / 1000));
   out.publish(final);

@@ -84,6 +84,11 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"floor_us_p50", floor.slot_us_p50},
       {"floor_over_rtt", rtt.rtt_us_p50 > 0 ? floor.slot_us_p50 / rtt.rtt_us_p50 : 0.0},
       {"slot_over_floor", floor.slot_us_p50 > 0 ? p50 / floor.slot_us_p50 : 0.0},
+      {"cpu_us_per_slot", s["cpu_us_per_slot"]},
+      // Cores the role processes kept busy while stepping (the machine's limit: its core count).
+      {"cores_busy", s["cpu_us_per_slot"].is_number() && stepping_s > 0
+                         ? s["cpu_us_per_slot"].get<double>() * slots / stepping_s / 1e6
+                         : 0.0},
       {"hop_us_p50", hops},
       {"rss_mb_max", s["rss_mb_max"]},
       {"wall_s", s["wall_s"]}};

@@ -147,6 +147,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
     if (auto p = percentiles(values)) summary.hop_latency_us[name.substr(kHopLatencyPrefix.size())] = *p;
   }
   constexpr std::string_view kRejected = "rejected.", kTopic = "topic.";
+  double cpu_us = 0, stepped = 0;
   for (const auto& [source, counters] : counters_) {
     for (const auto& [name, value] : counters) {
       if (name.starts_with(kRejected)) summary.rejected[name.substr(kRejected.size())] += value;
@@ -154,6 +155,8 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
       if (name == "maddpg_updates") summary.maddpg_updates += value;
       if (name == "transitions_skipped") summary.transitions_skipped += value;
+      if (name == "stepping_cpu_us") cpu_us += static_cast<double>(value);
+      if (name == "slots_stepped") stepped += static_cast<double>(value);
       if (name == "stepping_us" && options_.mode == "swarm") summary.stepping_s = value / 1e6;
       // topic.NAME.messages / topic.NAME.bytes, NAME itself containing a '/'.
       if (name.starts_with(kTopic)) {
@@ -164,6 +167,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
       }
     }
   }
+  if (cpu_us > 0 && stepped > 0) summary.cpu_us_per_slot = cpu_us / stepped;
   run_.write_file("summary.json", summary_json(summary, episodes_));
 }
 

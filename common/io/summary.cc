@@ -72,6 +72,7 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["maddpg_updates"] = run.maddpg_updates;
   j["transitions_skipped"] = run.transitions_skipped;
   j["policy_lag_slots"] = to_json(run.policy_lag_slots);
+  j["cpu_us_per_slot"] = run.cpu_us_per_slot ? nlohmann::json(*run.cpu_us_per_slot) : nlohmann::json(nullptr);
   if (run.error) j["error"] = *run.error;
   return j.dump(2) + "\n";
 }
@@ -80,6 +81,15 @@ double peak_rss_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+std::uint64_t process_cpu_us() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto us = [](const timeval& t) {
+    return static_cast<std::uint64_t>(t.tv_sec) * 1'000'000 + static_cast<std::uint64_t>(t.tv_usec);
+  };
+  return us(usage.ru_utime) + us(usage.ru_stime);
 }
 
 }  // namespace skyweave

@@ -46,6 +46,9 @@ struct RunSummary {
   std::uint64_t maddpg_updates = 0;
   std::uint64_t transitions_skipped = 0;
   std::optional<Percentiles> policy_lag_slots;
+  // CPU time of the role processes (env, bs, uavs; not the launcher) from the start of the run to
+  // their final metrics, per slot: what the distribution costs the machine (null in `sim`).
+  std::optional<double> cpu_us_per_slot;
   // Set when the run failed: the summary of what it finished, and why it stopped.
   std::optional<std::string> error;
 };
@@ -58,5 +61,7 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
 
 // Peak resident set size of this process, in MiB.
 double peak_rss_mb();
+// CPU time (user + system, every thread) this process has used so far, in µs.
+std::uint64_t process_cpu_us();
 
 }  // namespace skyweave

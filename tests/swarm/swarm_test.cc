@@ -64,8 +64,10 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
     EXPECT_GT(hop["p50"].get<double>(), 0.0) << topic;
     EXPECT_GE(hop["p99"].get<double>(), hop["p50"].get<double>()) << topic;
   }
+  EXPECT_GT(summary["cpu_us_per_slot"].get<double>(), 0.0) << summary.dump();
   const auto sim_summary = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
   EXPECT_TRUE(sim_summary["hop_latency_us"].is_null());  // no transport, no hops
+  EXPECT_TRUE(sim_summary["cpu_us_per_slot"].is_null());
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,
@@ -95,6 +97,11 @@ TEST(Swarm, RealtimeWithReportLatencyMeasuresReportAge) {
   // 40 slots were stepped, with every row written.
   const std::string slots = read_file(dir / "run" / "slots.csv");
   EXPECT_EQ(std::count(slots.begin(), slots.end(), '\n'), 1 + 40 * 3);
+  // The roles' CPU cannot exceed every core for the whole run (µs, not ms or ns), nor be nothing.
+  const double cpu = summary["cpu_us_per_slot"].get<double>() * 40;
+  EXPECT_GT(cpu, 0.0) << summary.dump();
+  EXPECT_LE(cpu, std::thread::hardware_concurrency() * summary["wall_s"].get<double>() * 1e6)
+      << summary.dump();
 }
 
 TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {

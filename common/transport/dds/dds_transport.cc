@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/io/summary.h"
 #include "common/protocol/metrics.h"
 #include "common/transport/dds/dds_session.h"
 #include "common/transport/dds/delayed_writer.h"
@@ -91,8 +92,12 @@ class DdsPort : public Port {
   }
   TimeNs now() const override { return realtime_ns(); }
 
+  // The run starts: CPU from here on is the run's (summary.json cpu_us_per_slot).
+  void mark_live() { cpu_at_live_us_ = process_cpu_us(); }
+
  private:
   void add_traffic(msg::Metrics& m) const {
+    if (cpu_at_live_us_) add_counter(m, "stepping_cpu_us", process_cpu_us() - *cpu_at_live_us_);
     for (int k = 0; k < kTopicCount; ++k) {
       const auto topic = static_cast<Topic>(k);
       // Ready samples wait for discovery; their latency says nothing about the run's hops.
@@ -136,6 +141,7 @@ class DdsPort : public Port {
   DelayedWriter& delayed_;
   TransportStats& stats_;
   const std::string& self_;
+  std::optional<std::uint64_t> cpu_at_live_us_;
 };
 
 // One process's run: endpoints, ready protocol, the role's loop, flush.
@@ -177,6 +183,7 @@ class Runner {
       }
     });
     backlog_.clear();
+    port_.mark_live();
     dispatcher_.go_live();
     const auto stall = to_duration(options_.stall_s);
     auto last_deadline = SteadyClock::now();
