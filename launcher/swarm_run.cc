@@ -34,6 +34,13 @@ int pick_domain(const Config& c, const std::string& run_id) {
   return 1 + static_cast<int>(std::hash<std::string>{}(run_id) % 200);
 }
 
+// dds.discovery auto: every process of this swarm is on this host, so hub discovery (N instead of
+// N^2 participant pairs) unless the transport has no UDP or a discovery server was asked for.
+std::string pick_discovery(const DdsConfig& dds) {
+  if (dds.discovery != "auto") return dds.discovery;
+  return dds.transport == "shm" || !dds.discovery_server.empty() ? "simple" : "hubs";
+}
+
 }  // namespace
 
 std::string program_dir() {
@@ -44,6 +51,7 @@ void run_swarm(const Config& base, const SwarmOptions& options) {
   Config config = base;
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
   config.dds.domain = pick_domain(base, run_id);
+  config.dds.discovery = pick_discovery(base.dds);
   const int n = config.scenario.uavs.count;
 
   const bool resume = !options.resume_file.empty();

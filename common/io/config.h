@@ -40,6 +40,11 @@ struct DdsConfig {
   int domain = 0;
   std::string transport = "default";  // default | shm | udp
   std::string discovery_server;       // HOST:PORT, empty = simple discovery
+  // simple: every participant announces itself by multicast and finds every other (any hosts);
+  // hubs: one host, no multicast; each process announces itself only to the participants it
+  // exchanges samples with, on fixed ports (common/transport/topology.h discovery_peers);
+  // auto: hubs for the processes `skyweave swarm` starts (one host), simple otherwise.
+  std::string discovery = "auto";
 };
 
 // What the UAVs run and what the BS learns (`learn.algo`, or `--algo`; SPEC section 5).

@@ -152,10 +152,25 @@ void resolve_learned_formation(ConfigDraft& d) {
   }
 }
 
+// Hub discovery announces over UDP loopback to fixed ports: it needs UDP, one host and no server.
+void check_discovery(const ConfigDraft& d) {
+  const DdsConfig& dds = d.config.dds;
+  if (dds.discovery != "hubs") return;
+  if (dds.transport == "shm") {
+    config_fail(d.origins.at("dds.discovery"), "dds.discovery",
+                "hubs announces over UDP loopback, which dds.transport shm leaves out", "simple");
+  }
+  if (!dds.discovery_server.empty()) {
+    config_fail(d.origins.at("dds.discovery"), "dds.discovery",
+                "hubs does not go with dds.discovery_server", "simple");
+  }
+}
+
 }  // namespace
 
 Config resolve_config(ConfigDraft draft) {
   check_area(draft);
+  check_discovery(draft);
   resolve_learned_formation(draft);
   check_inside(draft.config.scenario.area, draft.bs_position);
   std::vector<Vec2> start = resolve_uav_start(draft);

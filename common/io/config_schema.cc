@@ -273,6 +273,10 @@ std::vector<SchemaEntry> build_schema() {
               "DDS domain id; 0 = skyweave swarm picks one per run"),
       choice("dds.transport", SKYWEAVE_FIELD(dds.transport), "default",
              names({"default", "shm", "udp"}), "Fast DDS transport"),
+      choice("dds.discovery", SKYWEAVE_FIELD(dds.discovery), "auto",
+             names({"auto", "simple", "hubs"}),
+             "simple: multicast, any hosts; hubs: one host, each process finds only its peers; "
+             "auto: hubs in skyweave swarm unless shm or a discovery server, else simple"),
       {"dds.discovery_server", "string", "\"\"", "", "HOST:PORT with PORT in [1, 65535], or empty",
        "Fast DDS discovery server; empty = simple discovery", read_discovery_server,
        [](const Config& c) { return text_node(c.dds.discovery_server); }},

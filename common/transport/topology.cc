@@ -1,6 +1,7 @@
 #include "common/transport/topology.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <variant>
 
 namespace skyweave {
@@ -110,6 +111,28 @@ std::vector<Route> write_routes(const std::vector<Participant>& all, const std::
   }
   if (everything > 0 || routes.empty()) routes.push_back({"", everything, 0});
   return routes;
+}
+
+int participant_index(const std::vector<Participant>& all, const std::string& self) {
+  const auto it = std::find_if(all.begin(), all.end(), [&](const Participant& p) { return p.name == self; });
+  if (it == all.end()) throw std::invalid_argument("topology: no participant '" + self + "'");
+  return static_cast<int>(it - all.begin());
+}
+
+std::vector<int> discovery_peers(const std::vector<Participant>& all, const std::string& self) {
+  const Participant& me = all[static_cast<std::size_t>(participant_index(all, self))];
+  const std::string hub = ready_hub(all);
+  const TopicSet ready = topic_bit(Topic::kReady);
+  std::vector<int> peers;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const Participant& q = all[k];
+    if (q.name == self) continue;
+    TopicSet shared = (me.publishes & q.subscribes) | (q.publishes & me.subscribes);
+    // Ready through the hub: only the hub and each other process exchange it.
+    if (!hub.empty() && self != hub && q.name != hub) shared &= ~ready;
+    if (shared != 0) peers.push_back(static_cast<int>(k));
+  }
+  return peers;
 }
 
 }  // namespace skyweave

@@ -63,6 +63,14 @@ struct Route {
 std::vector<Route> write_routes(const std::vector<Participant>& all, const std::string& self,
                                 Topic t);
 
+// dds.discovery hubs: `self`'s participant id is its index in `all`, and it announces itself only
+// to the participants it shares a topic with, either way (skyweave/ready through the hub), by
+// index. A UAV of a run without proposals finds the env, the BS and the launcher, never another
+// UAV, so discovery grows as N instead of N^2 (N = 128 on 2 cores: README). Throws
+// std::invalid_argument if `self` is not in `all`.
+int participant_index(const std::vector<Participant>& all, const std::string& self);
+std::vector<int> discovery_peers(const std::vector<Participant>& all, const std::string& self);
+
 inline std::string uav_name(int id) { return "uav " + std::to_string(id); }
 
 }  // namespace skyweave

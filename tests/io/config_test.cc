@@ -164,6 +164,19 @@ TEST(Config, LearnAndBoKeys) {
             "layered, joint, bo_maddpg)");
 }
 
+TEST(Config, HubDiscoveryNeedsUdpAndNoServer) {
+  EXPECT_EQ(error_of("dds:\n  discovery: hubs\n"), "");
+  EXPECT_EQ(error_of("dds:\n  discovery: hubs\n  transport: udp\n"), "");
+  EXPECT_EQ(error_of("dds:\n  discovery: hubs\n  transport: shm\n"),
+            "config error: s.yaml:2: dds.discovery: hubs announces over UDP loopback, which "
+            "dds.transport shm leaves out (allowed: simple)");
+  EXPECT_EQ(error_of("dds:\n  discovery: hubs\n  discovery_server: 127.0.0.1:11811\n"),
+            "config error: s.yaml:2: dds.discovery: hubs does not go with dds.discovery_server "
+            "(allowed: simple)");
+  EXPECT_EQ(error_of("dds:\n  discovery: mdns\n").substr(0, 57),
+            "config error: s.yaml:2: dds.discovery: mdns is not an all");
+}
+
 TEST(Config, LearningRunsTakeEitherClock) {
   for (const char* algo : {"none", "bo", "layered", "joint", "bo_maddpg"}) {
     EXPECT_EQ(error_of(std::string("clock:\n  mode: realtime\nlearn:\n  algo: ") + algo + "\n"), "")
@@ -545,6 +558,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "latency.jitter_ms",
                                          "dds.domain",
                                          "dds.transport",
+                                         "dds.discovery",
                                          "dds.discovery_server",
                                          "learn.algo",
                                          "learn.actor_lr",

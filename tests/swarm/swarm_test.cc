@@ -35,15 +35,20 @@ void expect_same_csvs(const fs::path& a, const fs::path& b) {
 struct Case {
   int uavs;
   const char* transport;
-  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.uavs << " UAVs, " << c.transport; }
+  const char* discovery = "auto";
+  friend void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.uavs << " UAVs, " << c.transport << ", " << c.discovery;
+  }
 };
 
 class SwarmEqualsSim : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   const Case c = GetParam();
-  const fs::path dir = scratch("swarm-" + std::to_string(c.uavs) + "-" + c.transport);
-  const std::string args = common_args(c.uavs, std::string("--set dds.transport=") + c.transport);
+  const fs::path dir =
+      scratch("swarm-" + std::to_string(c.uavs) + "-" + c.transport + "-" + c.discovery);
+  const std::string args = common_args(c.uavs, std::string("--set dds.transport=") + c.transport +
+                                                   " --set dds.discovery=" + c.discovery);
   const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   const auto swarm = run_skyweave("swarm " + args + " --out " + (dir / "swarm").string());
@@ -72,9 +77,12 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,
                          ::testing::Values(Case{1, "default"}, Case{3, "default"},
-                                           Case{8, "default"}, Case{3, "udp"}, Case{3, "shm"}),
+                                           Case{8, "default"}, Case{3, "udp"}, Case{3, "shm"},
+                                           Case{8, "default", "simple"}),
                          [](const auto& info) {
-                           return "N" + std::to_string(info.param.uavs) + "_" + info.param.transport;
+                           const std::string d = info.param.discovery;
+                           return "N" + std::to_string(info.param.uavs) + "_" + info.param.transport +
+                                  (d == "auto" ? "" : "_" + d);
                          });
 
 TEST(Swarm, RealtimeWithReportLatencyMeasuresReportAge) {
@@ -109,9 +117,10 @@ TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {
   const int domain = 150 + ::getpid() % 50;
   const std::string run_id = "rogue-test-" + std::to_string(::getpid());
   // Reports held back 50 ms make each lockstep slot last at least that, so the rogue, started
-  // first, is in the domain long before slot 30 (1.5 s after the first slot).
-  const std::string sets = "--set episode.slots=60 --set latency.u2b_ms=50 --set dds.domain=" +
-                           std::to_string(domain);
+  // first, is in the domain long before slot 30 (1.5 s after the first slot). Simple discovery:
+  // with hubs the swarm's processes announce themselves to each other only and never hear of it.
+  const std::string sets = "--set episode.slots=60 --set latency.u2b_ms=50 --set dds.discovery=simple "
+                           "--set dds.domain=" + std::to_string(domain);
   const std::string args = "--config " + kPaper + " --episodes 1 --seed 5 --policy random " + sets;
   ASSERT_EQ(run_skyweave("sim " + args + " --out " + (dir / "clean").string()).exit_code, 0);
   ASSERT_EQ(run_skyweave("config resolve --config " + kPaper + " " + sets + " > " +

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,24 @@ TEST(Topology, ReadyGoesThroughTheLauncherWhenThereIsOne) {
   EXPECT_EQ(plain[0].partition, "");
   EXPECT_EQ(plain[0].readers, 1);
   EXPECT_EQ(read_partition(two, two[1], Topic::kReady), "");
+}
+
+TEST(Topology, HubDiscoveryPeersAreTheParticipantsThatShareATopic) {
+  // swarm_topology(3): env 0, bs 1, uav 1..3 = 2..4, launcher 5.
+  const auto plain = swarm_topology(3, TopicUse{false, true, false});
+  EXPECT_EQ(participant_index(plain, "env"), 0);
+  EXPECT_EQ(participant_index(plain, "uav 2"), 3);
+  EXPECT_EQ(participant_index(plain, "launcher"), 5);
+  EXPECT_THROW(participant_index(plain, "uav 4"), std::invalid_argument);
+  EXPECT_EQ(discovery_peers(plain, "env"), (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(discovery_peers(plain, "bs"), (std::vector<int>{0, 2, 3, 4, 5}));
+  // A UAV: the env (observation, action, slot), the BS (status, experience, policy), the
+  // launcher (metrics, ready): never another UAV, though every process carries ready.
+  EXPECT_EQ(discovery_peers(plain, "uav 1"), (std::vector<int>{0, 1, 5}));
+  EXPECT_EQ(discovery_peers(plain, "launcher"), (std::vector<int>{0, 1, 2, 3, 4}));
+  // BO-MADDPG's proposals go from every UAV to every other.
+  const auto proposals = swarm_topology(3, TopicUse{true, true, false});
+  EXPECT_EQ(discovery_peers(proposals, "uav 1"), (std::vector<int>{0, 1, 3, 4, 5}));
 }
 
 TEST(Topology, OnlyObservationsAndPoliciesHaveAnAddressee) {

@@ -155,7 +155,7 @@ struct DdsSession::Impl {
 };
 
 DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
-                       const std::string& name, const std::string& user_data)
+                       const std::string& name, const std::string& user_data, const HubPeers* hubs)
     : impl_(std::make_unique<Impl>()) {
   impl_->dds = dds;
   for (int k = 0; k < kTopicCount; ++k) impl_->types[k].reset(make_type(static_cast<Topic>(k)));
@@ -166,7 +166,7 @@ DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
     throw std::runtime_error("dds: cannot load the XML profiles file " + profile_file);
   }
   fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
-  apply_participant_qos(qos, dds, name, user_data);
+  apply_participant_qos(qos, dds, name, user_data, hubs);
   impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(dds.domain), qos);
   if (impl_->participant == nullptr) {
     throw std::runtime_error("dds: cannot create a participant on domain " +

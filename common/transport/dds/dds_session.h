@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/io/config.h"
+#include "common/transport/dds/qos.h"
 #include "common/transport/message.h"
 
 namespace skyweave::dds {
@@ -23,9 +24,10 @@ class DdsSession {
   using EndpointId = int;
 
   // Loads `profile_file` (if not empty) before creating the participant so that its default
-  // profiles apply; then applies `dds` (qos.h). Throws std::runtime_error naming what failed.
+  // profiles apply; then applies `dds` and `hubs` (qos.h; nullptr: simple or server discovery).
+  // Throws std::runtime_error naming what failed.
   DdsSession(const DdsConfig& dds, const std::string& profile_file, const std::string& name,
-             const std::string& user_data);
+             const std::string& user_data, const HubPeers* hubs = nullptr);
   ~DdsSession();
   DdsSession(const DdsSession&) = delete;
   DdsSession& operator=(const DdsSession&) = delete;

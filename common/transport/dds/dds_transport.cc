@@ -144,6 +144,13 @@ class DdsPort : public Port {
   std::optional<std::uint64_t> cpu_at_live_us_;
 };
 
+// dds.discovery hubs: this process's id and peers from the run's topology (the same in every
+// process of the run).
+std::optional<dds::HubPeers> hub_peers(const std::vector<Participant>& topology, const DdsOptions& o) {
+  if (o.dds.discovery != "hubs") return std::nullopt;
+  return dds::HubPeers{participant_index(topology, o.self), discovery_peers(topology, o.self)};
+}
+
 // One process's run: endpoints, ready protocol, the role's loop, flush.
 class Runner {
  public:
@@ -153,9 +160,11 @@ class Runner {
         stats_(stats),
         topology_(with_ready(options.topology)),
         dispatcher_(role_, port_, stats_),  // port_ is used only once the role runs
+        hubs_(hub_peers(topology_, options)),
         session_(options.dds, options.profile_file,
                  "skyweave " + options.run_id + " " + options.self,
-                 "run_id=" + options.run_id + ";self=" + options.self),
+                 "run_id=" + options.run_id + ";self=" + options.self,
+                 hubs_ ? &*hubs_ : nullptr),
         outlets_(session_, topology_, options_.self),
         delayed_([this](const Message& m) { outlets_.write(m); }),
         port_(session_, outlets_, delayed_, stats_, options_.self) {
@@ -316,6 +325,7 @@ class Runner {
   // dispatcher; ~Runner closes the dispatcher before the port goes.
   Dispatcher dispatcher_;
   std::array<int, kTopicCount> readers_{};
+  std::optional<dds::HubPeers> hubs_;  // dds.discovery hubs
   DdsSession session_;
   Outlets outlets_;
   DelayedWriter delayed_;

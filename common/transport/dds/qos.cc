@@ -8,6 +8,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -110,6 +111,41 @@ void apply_reliability_timing(fdds::DataWriterQos& qos) {
   times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
 }
 
+rtps::Locator_t loopback(std::uint32_t port) {
+  rtps::Locator_t l;
+  l.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(l, "127.0.0.1");
+  l.port = port;
+  return l;
+}
+
+// A fixed participant id gives fixed discovery ports (the RTPS port mapping), so each process
+// knows where its peers listen without multicast; an explicit metatraffic unicast locator and
+// no multicast one keep Fast DDS from joining the multicast group at all.
+void apply_hub_discovery(fdds::DomainParticipantQos& qos, const DdsConfig& dds, const HubPeers& hubs) {
+  auto& wire = qos.wire_protocol();
+  const auto domain = static_cast<std::uint32_t>(dds.domain);
+  auto port_of = [&](int id) {
+    // The RTPS mapping of PortParameters::getUnicastPort, which exits the process on overflow.
+    const auto& p = wire.port;
+    const std::uint64_t port = std::uint64_t{p.portBase} + std::uint64_t{p.domainIDGain} * domain +
+                               p.offsetd1 + std::uint64_t{p.participantIDGain} * static_cast<std::uint64_t>(id);
+    if (port > 65535) {
+      throw std::runtime_error("dds.discovery hubs: participant " + std::to_string(id) +
+                               " of domain " + std::to_string(dds.domain) +
+                               " has no UDP port (choose a lower dds.domain)");
+    }
+    return static_cast<std::uint32_t>(port);
+  };
+  wire.participant_id = hubs.participant_id;
+  auto& builtin = wire.builtin;
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(loopback(port_of(hubs.participant_id)));
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.initialPeersList.clear();
+  for (int peer : hubs.peers) builtin.initialPeersList.push_back(loopback(port_of(peer)));
+}
+
 bool data_sharing_allowed(const DdsConfig& dds) {
   // Data sharing is Fast DDS's own same-host path; with an explicit transport it would bypass
   // the transport that was asked for (and measured).
@@ -119,7 +155,8 @@ bool data_sharing_allowed(const DdsConfig& dds) {
 }  // namespace
 
 void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
-                           const std::string& name, const std::string& user_data) {
+                           const std::string& name, const std::string& user_data,
+                           const HubPeers* hubs) {
   qos.name(name);
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
   // Every process's participant starts from the same unicast ports and moves on to the next free
@@ -127,6 +164,8 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
   // own and never finished discovery (N = 128 stalled at exactly "100 of 130" matched). Enough for
   // every UAV the IDL allows, plus env, bs and launcher.
   qos.wire_protocol().builtin.mutation_tries = 4096;
+
+  if (hubs != nullptr) apply_hub_discovery(qos, dds, *hubs);
 
   auto& transport = qos.transport();
   if (dds.transport == "shm") {

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/io/config.h"
 #include "common/transport/message.h"
@@ -38,8 +39,18 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 // loaded XML profile made the default. `name` and `user_data` identify the run and the process
 // (SPEC section 8: identity for DDS Security; also shows up in Fast DDS monitor tools). Throws
 // std::runtime_error on a bad transport or server address.
+//
+// `hubs` (dds.discovery hubs, from the run's topology): the participant takes id
+// `participant_id`, listens for discovery on 127.0.0.1 at that id's metatraffic port and
+// announces itself to the ports of `peers` only, with no multicast. Without it, discovery is
+// simple (multicast) or the server's.
+struct HubPeers {
+  int participant_id = 0;
+  std::vector<int> peers;
+};
 void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
-                           const std::string& name, const std::string& user_data);
+                           const std::string& name, const std::string& user_data,
+                           const HubPeers* hubs = nullptr);
 
 // The topic kind decides the QoS, not the topic name (the ping-pong bench reuses slot's QoS).
 void apply_writer_qos(eprosima::fastdds::dds::DataWriterQos& qos, Topic kind, const DdsConfig& dds);
