@@ -10,6 +10,7 @@
 
 #include "common/io/run_directory.h"
 #include "common/transport/dds/dds_transport.h"
+#include "common/transport/dds/qos.h"
 #include "common/transport/topology.h"
 #include "launcher/collect_run.h"
 #include "launcher/collector.h"
@@ -27,18 +28,27 @@ std::string make_run_id() {
          std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count());
 }
 
-// dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
-// not share a domain; Fast DDS maps domains above 232 to invalid UDP ports.
-int pick_domain(const Config& c, const std::string& run_id) {
-  if (c.dds.domain != 0) return c.dds.domain;
-  return 1 + static_cast<int>(std::hash<std::string>{}(run_id) % 200);
-}
-
 // dds.discovery auto: every process of this swarm is on this host, so hub discovery (N instead of
 // N^2 participant pairs) unless the transport has no UDP or a discovery server was asked for.
 std::string pick_discovery(const DdsConfig& dds) {
   if (dds.discovery != "auto") return dds.discovery;
   return dds.transport == "shm" || !dds.discovery_server.empty() ? "simple" : "hubs";
+}
+
+// dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
+// not share a domain; Fast DDS maps domains above 232 to invalid UDP ports. With hub discovery
+// every process has fixed ports, so a domain whose ports another run holds is passed over.
+int pick_domain(const Config& c, const std::string& run_id, const std::string& discovery) {
+  if (c.dds.domain != 0) return c.dds.domain;
+  const int first = static_cast<int>(std::hash<std::string>{}(run_id) % 200);
+  const int participants = c.scenario.uavs.count + 3;  // env, bs, UAVs, launcher
+  for (int k = 0; k < 200; ++k) {
+    const int domain = 1 + (first + k) % 200;
+    if (discovery != "hubs" || dds::hub_ports_free(domain, participants)) return domain;
+  }
+  throw std::runtime_error("dds.domain: no domain in 1..200 has the UDP ports of " +
+                           std::to_string(participants) +
+                           " participants free for dds.discovery hubs; set dds.discovery simple");
 }
 
 }  // namespace
@@ -50,8 +60,8 @@ std::string program_dir() {
 void run_swarm(const Config& base, const SwarmOptions& options) {
   Config config = base;
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
-  config.dds.domain = pick_domain(base, run_id);
   config.dds.discovery = pick_discovery(base.dds);
+  config.dds.domain = pick_domain(base, run_id, config.dds.discovery);
   const int n = config.scenario.uavs.count;
 
   const bool resume = !options.resume_file.empty();

@@ -2,7 +2,10 @@
 // participant, on a two-participant topology (env: slot -> uav 1: action).
 #include "common/transport/dds/dds_transport.h"
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,6 +23,7 @@
 #include "common/transport/dds/intraprocess.h"
 #include "common/transport/dds/outlets.h"
 #include "common/transport/dds/pingpong.h"
+#include "common/transport/dds/qos.h"
 #include "common/transport/dds/slot_floor.h"
 
 namespace skyweave {
@@ -369,6 +373,27 @@ TEST(DdsPingPong, MeasuresRoundTrips) {
 // The floor's flow delivers, per slot, one observation to each UAV (its own only), the slot start
 // to the N UAVs and the BS, N statuses to the BS, N actions and one formation to the env; over 10
 // warm-up slots and the timed ones. A slot started early or an answer lost would change a count.
+// Hub discovery's fixed ports by the RTPS mapping: participant p of domain d listens for discovery
+// on 7400 + 250 d + 10 + 2 p and for data on 7400 + 250 d + 11 + 2 p.
+TEST(DdsHubPorts, ATakenOrOutOfRangePortRulesTheDomainOut) {
+  const int domain = 150 + getpid() % 50;
+  ASSERT_TRUE(dds::hub_ports_free(domain, 3));
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(7400 + 250 * domain + 11 + 2 * 2));
+  address.sin_addr.s_addr = htonl(INADDR_ANY);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  EXPECT_FALSE(dds::hub_ports_free(domain, 3));  // participant 2's data port
+  EXPECT_TRUE(dds::hub_ports_free(domain, 2));   // participants 0 and 1 are not touched
+  ::close(fd);
+  EXPECT_TRUE(dds::hub_ports_free(domain, 3));
+  // Domain 232: 7400 + 58000 + 10 + 2 p passes 65535 from p = 63.
+  EXPECT_TRUE(dds::hub_ports_free(232, 63));
+  EXPECT_FALSE(dds::hub_ports_free(232, 64));
+}
+
 TEST(DdsSlotFloor, DeliversExactlyTheFlowOfEachSlot) {
   DdsConfig dds;
   dds.domain = 100 + getpid() % 100;

@@ -52,6 +52,10 @@ void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, co
                            const std::string& name, const std::string& user_data,
                            const HubPeers* hubs = nullptr);
 
+// Whether participants 0 .. participants-1 of `domain` could take their fixed hub ports (free and
+// below 65536): the launcher picks a domain for a swarm by it.
+bool hub_ports_free(int domain, int participants);
+
 // The topic kind decides the QoS, not the topic name (the ping-pong bench reuses slot's QoS).
 void apply_writer_qos(eprosima::fastdds::dds::DataWriterQos& qos, Topic kind, const DdsConfig& dds);
 void apply_reader_qos(eprosima::fastdds::dds::DataReaderQos& qos, Topic kind, const DdsConfig& dds);
