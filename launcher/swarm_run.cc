@@ -10,7 +10,7 @@
 
 #include "common/io/run_directory.h"
 #include "common/transport/dds/dds_transport.h"
-#include "common/transport/dds/qos.h"
+#include "common/transport/dds/hub_discovery.h"
 #include "common/transport/topology.h"
 #include "launcher/collect_run.h"
 #include "launcher/collector.h"

@@ -23,7 +23,7 @@
 #include "common/transport/dds/intraprocess.h"
 #include "common/transport/dds/outlets.h"
 #include "common/transport/dds/pingpong.h"
-#include "common/transport/dds/qos.h"
+#include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/slot_floor.h"
 
 namespace skyweave {

@@ -1,14 +1,6 @@
 #include "common/transport/dds/qos.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <cerrno>
-
 #include <fastdds/rtps/attributes/ServerAttributes.h>
-#include <fastdds/rtps/common/PortParameters.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -16,10 +8,11 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <vector>
+
+#include "common/transport/dds/hub_discovery.h"
 
 namespace skyweave::dds {
 
@@ -119,69 +112,6 @@ void apply_reliability_timing(fdds::DataWriterQos& qos) {
   times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
 }
 
-bool udp_port_taken(std::uint32_t port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  if (fd < 0) return false;  // cannot tell: let Fast DDS try
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_ANY);
-  const bool taken =
-      ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 && errno == EADDRINUSE;
-  ::close(fd);
-  return taken;
-}
-
-rtps::Locator_t loopback(std::uint32_t port) {
-  rtps::Locator_t l;
-  l.kind = LOCATOR_KIND_UDPv4;
-  rtps::IPLocator::setIPv4(l, "127.0.0.1");
-  l.port = port;
-  return l;
-}
-
-// The RTPS port mapping (PortParameters::getUnicastPort, which exits the process on overflow):
-// `offset` offsetd1 for discovery, offsetd3 for user data.
-std::uint64_t rtps_port(const rtps::PortParameters& p, int domain, int id, std::uint16_t offset) {
-  return std::uint64_t{p.portBase} + std::uint64_t{p.domainIDGain} * static_cast<std::uint64_t>(domain) +
-         offset + std::uint64_t{p.participantIDGain} * static_cast<std::uint64_t>(id);
-}
-
-// Whether participant `id` of `domain` could listen on its fixed ports: both in range and free.
-bool hub_ports_usable(const rtps::PortParameters& p, int domain, int id) {
-  for (const std::uint16_t offset : {p.offsetd1, p.offsetd3}) {
-    const std::uint64_t port = rtps_port(p, domain, id, offset);
-    if (port > 65535 || udp_port_taken(static_cast<std::uint32_t>(port))) return false;
-  }
-  return true;
-}
-
-// A fixed participant id gives fixed discovery ports (the RTPS port mapping), so each process
-// knows where its peers listen without multicast; an explicit metatraffic unicast locator and
-// no multicast one keep Fast DDS from joining the multicast group at all.
-void apply_hub_discovery(fdds::DomainParticipantQos& qos, const DdsConfig& dds, const HubPeers& hubs) {
-  auto& wire = qos.wire_protocol();
-  // Fast DDS would not say that another run holds a port; its processes would just never hear
-  // from each other. (Simple discovery moves on to the next free port instead.)
-  if (!hub_ports_usable(wire.port, dds.domain, hubs.participant_id)) {
-    throw std::runtime_error("dds.discovery hubs: the UDP ports of participant " +
-                             std::to_string(hubs.participant_id) + " on dds.domain " +
-                             std::to_string(dds.domain) +
-                             " are taken (another run on that domain?) or beyond 65535: choose "
-                             "another dds.domain, or dds.discovery simple");
-  }
-  auto port_of = [&](int id) {
-    return static_cast<std::uint32_t>(rtps_port(wire.port, dds.domain, id, wire.port.offsetd1));
-  };
-  wire.participant_id = hubs.participant_id;
-  auto& builtin = wire.builtin;
-  builtin.metatrafficUnicastLocatorList.clear();
-  builtin.metatrafficUnicastLocatorList.push_back(loopback(port_of(hubs.participant_id)));
-  builtin.metatrafficMulticastLocatorList.clear();
-  builtin.initialPeersList.clear();
-  for (int peer : hubs.peers) builtin.initialPeersList.push_back(loopback(port_of(peer)));
-}
-
 bool data_sharing_allowed(const DdsConfig& dds) {
   // Data sharing is Fast DDS's own same-host path; with an explicit transport it would bypass
   // the transport that was asked for (and measured).
@@ -231,14 +161,6 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
     server.metatrafficUnicastLocatorList.push_back(server_locator(dds.discovery_server));
     discovery.m_DiscoveryServers.push_back(server);
   }
-}
-
-bool hub_ports_free(int domain, int participants) {
-  const rtps::PortParameters ports;  // Fast DDS's defaults: what every process of a swarm uses
-  for (int id = 0; id < participants; ++id) {
-    if (!hub_ports_usable(ports, domain, id)) return false;
-  }
-  return true;
 }
 
 void apply_writer_qos(fdds::DataWriterQos& qos, Topic kind, const DdsConfig& dds) {

@@ -19,9 +19,9 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "common/io/config.h"
+#include "common/transport/dds/hub_discovery.h"
 #include "common/transport/message.h"
 
 namespace eprosima::fastdds::dds {
@@ -38,23 +38,11 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 // Transport (`dds.transport`) and discovery (`dds.discovery_server`), on top of whatever the
 // loaded XML profile made the default. `name` and `user_data` identify the run and the process
 // (SPEC section 8: identity for DDS Security; also shows up in Fast DDS monitor tools). Throws
-// std::runtime_error on a bad transport or server address.
-//
-// `hubs` (dds.discovery hubs, from the run's topology): the participant takes id
-// `participant_id`, listens for discovery on 127.0.0.1 at that id's metatraffic port and
-// announces itself to the ports of `peers` only, with no multicast. Without it, discovery is
-// simple (multicast) or the server's.
-struct HubPeers {
-  int participant_id = 0;
-  std::vector<int> peers;
-};
+// std::runtime_error on a bad transport or server address. `hubs`: hub discovery
+// (hub_discovery.h); nullptr: simple or the server's.
 void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
                            const std::string& name, const std::string& user_data,
                            const HubPeers* hubs = nullptr);
-
-// Whether participants 0 .. participants-1 of `domain` could take their fixed hub ports (free and
-// below 65536): the launcher picks a domain for a swarm by it.
-bool hub_ports_free(int domain, int participants);
 
 // The topic kind decides the QoS, not the topic name (the ping-pong bench reuses slot's QoS).
 void apply_writer_qos(eprosima::fastdds::dds::DataWriterQos& qos, Topic kind, const DdsConfig& dds);
