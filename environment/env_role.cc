@@ -21,7 +21,8 @@ EnvRole::EnvRole(const Config& config, std::string run_id, int episodes, int fir
       learned_(config.scenario.formation.strategy == "learned"),
       actions_(config.scenario.uavs.count),
       missed_(config.scenario.uavs.count, false),
-      rows_per_sample_(std::clamp(1024 / config.scenario.uavs.count, 1, 64)) {}
+      rows_per_sample_(static_cast<std::size_t>(config.scenario.uavs.count *
+                                                std::clamp(1024 / config.scenario.uavs.count, 1, 64))) {}
 
 void EnvRole::start(Port& out) {
   run_start_ns_ = out.now();
@@ -185,10 +186,7 @@ void EnvRole::step(Port& out) {
     // The next slot first: the rows go to the launcher only, off the slot's critical path (they
     // still leave in slot order on the one metrics writer).
     begin_slot(out);
-    const auto rows_per_slot = static_cast<std::size_t>(n);
-    if (rows_.rows().size() >= rows_per_slot * static_cast<std::size_t>(rows_per_sample_)) {
-      publish_rows(out);
-    }
+    if (rows_.rows().size() >= rows_per_sample_) publish_rows(out);
     return;
   }
   publish_rows(out);  // before the episode's row: the collector writes the episode then

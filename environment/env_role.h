@@ -52,7 +52,7 @@ class EnvRole final : public Role {
   void form_from_actions();
   // Adds the slot's rows of slots.csv (and decisions.csv), with the formation scores in force, to
   // rows_; publish_rows sends what rows_ holds. The rows go out in batches of rows_per_sample_
-  // slots and at the end of each episode: one sample per slot cost the launcher a wake-up and the
+  // (every UAV's row of up to 64 slots) and at the end of each episode: one sample per slot cost the launcher a wake-up and the
   // env a write every slot (some 12 % of the slot's floor, README "The swarm over Fast DDS"),
   // and the collector writes slots.csv per finished episode only, so a crash loses no more.
   void add_slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources);
@@ -80,7 +80,7 @@ class EnvRole final : public Role {
   TimeNs run_start_ns_ = 0;
   std::vector<double> slot_latency_us_;
   msg::Metrics rows_;         // SLOT rows not yet published
-  int rows_per_sample_ = 1;   // slots per SLOT sample: at most 64 and 1024 rows (the IDL bound)
+  std::size_t rows_per_sample_;  // N rows a slot, at most 64 slots and 1024 rows (the IDL bound)
   RejectCounter rejects_;
   bool finished_ = false;
 };

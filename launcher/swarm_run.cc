@@ -41,7 +41,8 @@ std::string pick_discovery(const DdsConfig& dds) {
 int pick_domain(const Config& c, const std::string& run_id, const std::string& discovery) {
   if (c.dds.domain != 0) return c.dds.domain;
   const int first = static_cast<int>(std::hash<std::string>{}(run_id) % 200);
-  const int participants = c.scenario.uavs.count + 3;  // env, bs, UAVs, launcher
+  // Participant ids are topology indices (topology.h participant_index).
+  const int participants = static_cast<int>(swarm_topology(c.scenario.uavs.count).size());
   for (int k = 0; k < 200; ++k) {
     const int domain = 1 + (first + k) % 200;
     if (discovery != "hubs" || dds::hub_ports_free(domain, participants)) return domain;

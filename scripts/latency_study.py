@@ -9,7 +9,8 @@ import os
 import re
 import sys
 
-from learning_curves import read_eval, smooth  # the same eval.csv reader and moving average
+# The same eval.csv reader, moving average and figure writer.
+from learning_curves import read_eval, save_png, smooth
 
 
 def mean(values):
@@ -69,11 +70,7 @@ def main():
     ax.set_ylabel("episode reward (sum over UAVs)")
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    png = os.path.join(out, "latency_study.png")
-    fig.savefig(png + ".tmp.png", dpi=110)
-    os.replace(png + ".tmp.png", png)
-    print(png)
+    save_png(fig, os.path.join(out, "latency_study.png"))
 
 
 if __name__ == "__main__":

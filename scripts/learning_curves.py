@@ -23,6 +23,14 @@ def smooth(values, window=10):
     return out
 
 
+def save_png(fig, png):
+    """Writes the figure whole or not at all (a temporary file, then a rename) and names it."""
+    fig.tight_layout()
+    fig.savefig(png + ".tmp.png", dpi=110)
+    os.replace(png + ".tmp.png", png)
+    print(png)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: learning_curves.py OUT")
@@ -63,11 +71,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend()
     axes[0][0].set_ylabel("episode reward (sum over UAVs)")
-    fig.tight_layout()
-    png = os.path.join(out, "learning_curves.png")
-    fig.savefig(png + ".tmp.png", dpi=110)
-    os.replace(png + ".tmp.png", png)
-    print(png)
+    save_png(fig, os.path.join(out, "learning_curves.png"))
 
 
 if __name__ == "__main__":
