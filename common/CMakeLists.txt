@@ -8,6 +8,8 @@ target_link_libraries(skyweave_learn PUBLIC Eigen3::Eigen)
 skyweave_layer(bo DIRS bo)
 # The EI maximizer: NLopt's C++ header wraps the C library (no NLopt::nlopt_cxx is exported).
 target_link_libraries(skyweave_bo PUBLIC Eigen3::Eigen NLopt::nlopt)
+# Intervals and tests over seeds for `skyweave experiment draw`: the standard library only.
+skyweave_layer(stats DIRS stats)
 skyweave_layer(io DIRS io)
 # spdlog for fmt, which it brings along.
 target_link_libraries(skyweave_io PUBLIC yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
