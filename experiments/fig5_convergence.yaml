@@ -7,6 +7,7 @@ episodes: 100
 eval_every: 5
 eval_episodes: 1
 seeds: 5
+figures: [fig5_convergence]
 quick:
   episodes: 6
   eval_every: 2

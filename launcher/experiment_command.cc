@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "launcher/experiment_draw.h"
 #include "launcher/experiment_runner.h"
 #include "launcher/experiment_spec.h"
 
@@ -25,6 +26,7 @@ struct Args {
   bool quick = false;
   int jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string out;
+  bool tables_only = false;
 };
 
 // The experiments NAME names (`all`: every one in the folder).
@@ -107,8 +109,21 @@ int run(const Args& a) {
         run_experiment(specs[i].name, run_lists[i], estimate_lists[i], {a.jobs, program});
     if (outcome != ExperimentOutcome::kAllFinished) all_finished = false;
     if (outcome == ExperimentOutcome::kInterrupted) break;
+    // A failed run leaves the others drawn; its figure says how many runs it rests on.
+    if (draw_experiment(specs[i], run_lists[i], a.out, {!a.tables_only}) != 0) {
+      all_finished = false;
+    }
   }
   return all_finished ? 0 : 1;
+}
+
+int draw(const Args& a) {
+  int status = 0;
+  for (const ExperimentSpec& spec : selected(a)) {
+    const auto runs = expand(spec, {a.seeds, a.quick}, a.out);
+    if (draw_experiment(spec, runs, a.out, {!a.tables_only}) != 0) status = 1;
+  }
+  return status;
 }
 
 }  // namespace
@@ -141,7 +156,20 @@ void add_experiment(CLI::App& app, Commands& commands) {
       ->required();
   run_cmd->add_option("--jobs", run_args->jobs, "sims at a time (default: the cores)")
       ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--tables-only", run_args->tables_only,
+                    "draw the tables and report.md, no pictures (no Python)");
   commands.add(run_cmd, [run_args] { return run(*run_args); });
+
+  auto draw_args = std::make_shared<Args>();
+  CLI::App* draw_cmd = experiment->add_subcommand("draw",
+                                                  "the figures' tables, claims and pictures from "
+                                                  "the runs finished in OUT (OUT/NAME/report.md)");
+  add_selection_options(*draw_cmd, *draw_args, true);
+  draw_cmd->add_option("--out", draw_args->out, "the output folder the runs were written to")
+      ->required();
+  draw_cmd->add_flag("--tables-only", draw_args->tables_only,
+                     "the tables and report.md, no pictures (no Python)");
+  commands.add(draw_cmd, [draw_args] { return draw(*draw_args); });
 }
 
 }  // namespace skyweave

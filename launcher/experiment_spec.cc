@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "common/io/config.h"
+#include "launcher/figures/figures.h"
 
 namespace skyweave {
 namespace {
@@ -103,7 +104,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
   }
   r.only_keys(root, "",
               {"description", "config", "set", "episodes", "eval_every", "eval_episodes", "seeds",
-               "quick", "runs"});
+               "quick", "runs", "figures"});
   if (!root["description"]) r.fail(root, "description", "missing (a one-line description)");
   spec.description = r.string(root["description"], "description");
   if (spec.description.empty() || spec.description.find('\n') != std::string::npos) {
@@ -131,6 +132,21 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
       spec.quick.eval_episodes = r.integer(q["eval_episodes"], "quick.eval_episodes", 1);
     }
     if (q["set"]) spec.quick.sets = r.sets(q["set"], "quick.set");
+  }
+
+  if (const YAML::Node f = root["figures"]) {
+    if (!f.IsSequence()) r.fail(f, "figures", "must be a list of figure names");
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const std::string key = "figures[" + std::to_string(i) + "]";
+      const std::string figure = r.string(f[i], key);
+      const auto& known = figure_names();
+      if (std::find(known.begin(), known.end(), figure) == known.end()) {
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        r.fail(f[i], key, "unknown figure '" + figure + "' (allowed: " + list + ")");
+      }
+      spec.figures.push_back(figure);
+    }
   }
 
   const YAML::Node runs = root["runs"];

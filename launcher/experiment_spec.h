@@ -6,6 +6,7 @@
 //   config: ../configs/paper.yaml    eval_every: 5       eval_episodes: 1
 //   set: [KEY=VALUE, ...]            quick: {episodes, seeds, eval_every, eval_episodes, set}
 //   runs: [{name: bo_maddpg, algo: bo_maddpg, set: [...]}, ...]
+//   figures: [fig5_convergence, ...]  (launcher/figures/figures.h: the tables and claims drawn)
 //
 // `config` is relative to the experiment file's folder. Every run gets the id VARIANT-sSEED
 // (seeds 1..K) and the directory OUT/NAME/VARIANT-sSEED.
@@ -46,6 +47,7 @@ struct ExperimentSpec {
   int seeds = 5;
   ExperimentQuick quick;
   std::vector<ExperimentVariant> variants;
+  std::vector<std::string> figures;  // drawn by `skyweave experiment draw` (and after `run`)
 };
 
 // One `skyweave sim` of an experiment.

@@ -2,7 +2,7 @@
 // scripts/plot.py (Python 3 + matplotlib) into DIR/plots/: learning_curve.png, trajectories.png,
 // buffers.png and remaining_bits.csv. The script is found at SKYWEAVE_PLOT_SCRIPT in the
 // environment, else at the source tree's scripts/plot.py (compiled in); the interpreter is
-// SKYWEAVE_PYTHON, else /usr/bin/python3 when it exists, else python3 on PATH.
+// launcher/python.h's.
 #pragma once
 
 #include <string>
@@ -11,9 +11,8 @@
 
 namespace skyweave {
 
-// The script and the interpreter run_plot would use.
+// The script run_plot would use (the interpreter: launcher/python.h).
 std::string plot_script();
-std::string plot_python();
 
 // Runs `PYTHON SCRIPT DIR`, its stdout and stderr those of this process, and returns its exit
 // code: 0 done, 1 matplotlib missing (or the script or interpreter cannot be run), 2 a bad run

@@ -118,7 +118,7 @@ TEST(ExperimentSpec, ShellCommandQuotesWhatTheShellWouldInterpret) {
 TEST(ExperimentSpec, UnknownKeyNamesTheFileTheLineAndTheKey) {
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nsedes: 3\nruns: [{name: a}]\n"),
             "experiment error: experiments/study.yaml:3: sedes: unknown key (allowed: config, "
-            "description, episodes, eval_episodes, eval_every, quick, runs, seeds, set)");
+            "description, episodes, eval_episodes, eval_every, figures, quick, runs, seeds, set)");
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nruns:\n  - name: a\n    algorithm: bo\n"),
             "experiment error: experiments/study.yaml:5: runs[0].algorithm: unknown key "
             "(allowed: algo, name, set)");
@@ -139,6 +139,17 @@ TEST(ExperimentSpec, BadValuesNameTheKey) {
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nruns: [{name: a b}]\n"),
             "experiment error: experiments/study.yaml:3: runs[0].name: 'a b' must be letters, "
             "digits, '_', '.' or '-'");
+}
+
+TEST(ExperimentSpec, FiguresAreNamesOfTheFigureRegistry) {
+  EXPECT_EQ(parse("description: d\nepisodes: 2\nfigures: [fig5_convergence, fig7_costs]\n"
+                  "runs: [{name: a}]\n")
+                .figures,
+            (std::vector<std::string>{"fig5_convergence", "fig7_costs"}));
+  EXPECT_EQ(error_of("description: d\nepisodes: 2\nfigures: [fig5]\nruns: [{name: a}]\n"),
+            "experiment error: experiments/study.yaml:3: figures[0]: unknown figure 'fig5' "
+            "(allowed: fig3_trajectories, fig4_sensed, fig5_convergence, fig6_formation, "
+            "fig7_costs, fig8_strategies, fig9_completion)");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "launcher/plot_command.h"
+#include "launcher/python.h"
 #include "tests/launcher/cli_util.h"
 
 namespace skyweave {

@@ -1,0 +1,296 @@
+#!/usr/bin/env python3
+"""skyweave experiment draw: ROOT/figures/FIGURE.png from the tables in ROOT/tables/.
+
+  experiment_draw.py ROOT FIGURE...
+
+ROOT is OUT/NAME of an experiment; the tables (and every number, interval and test in them) are
+written by `skyweave experiment draw` (launcher/figures/); this script only draws them. One function
+per figure, named as in launcher/figures/figures.h. Bands are the tables' 95 % Student t intervals
+over seeds.
+
+Exit codes: 0 done, 1 matplotlib missing or a picture cannot be written, 2 a table is missing or
+malformed (named FILE:LINE). Written paths are printed on stdout.
+"""
+import csv
+import math
+import os
+import sys
+
+try:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+except ImportError:
+    Figure = None
+
+PNG_DPI = 120
+U2B_MARKER = dict(marker="o", facecolors="none")
+COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
+           "tab:pink", "tab:gray"]
+
+
+class TableError(Exception):
+    """A table is missing or malformed (exit 2)."""
+
+
+def read_table(root, name):
+    """The rows of ROOT/tables/NAME as dicts; numbers stay strings until number() reads them."""
+    path = os.path.join(root, "tables", name)
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+    except FileNotFoundError:
+        raise TableError(f"{path}: no such file") from None
+    for i, row in enumerate(rows, start=2):
+        if None in row or None in row.values():
+            raise TableError(f"{path}:{i}: wrong number of cells")
+    return rows
+
+
+def number(row, key):
+    """The cell as a float; an empty cell (no value) is NaN."""
+    text = row[key]
+    if text == "":
+        return math.nan
+    try:
+        return float(text)
+    except ValueError:
+        raise TableError(f"not a number in column {key}: {text!r}") from None
+
+
+def by(rows, key):
+    """{value of key: [rows]} in order of first appearance."""
+    out = {}
+    for r in rows:
+        out.setdefault(r[key], []).append(r)
+    return out
+
+
+def band(ax, rows, x, label, colour, scale=1.0):
+    xs = [number(r, x) for r in rows]
+    mean = [number(r, "mean") * scale for r in rows]
+    low = [number(r, "low") * scale for r in rows]
+    high = [number(r, "high") * scale for r in rows]
+    ax.plot(xs, mean, color=colour, label=f"{label} (n={rows[0]['n']})" if rows else label)
+    ax.fill_between(xs, low, high, color=colour, alpha=0.2, linewidth=0)
+
+
+def bands(ax, rows, x, scale=1.0, only=None):
+    for k, (variant, group) in enumerate(by(rows, "variant").items()):
+        if only is None or variant in only:
+            band(ax, group, x, variant, COLOURS[k % len(COLOURS)], scale)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+
+
+def figure(panels, width=5.0, height=4.0):
+    fig = Figure(figsize=(width * panels, height))
+    return fig, [fig.add_subplot(1, panels, i + 1) for i in range(panels)]
+
+
+def save(fig, root, name):
+    os.makedirs(os.path.join(root, "figures"), exist_ok=True)
+    path = os.path.join(root, "figures", name + ".png")
+    fig.tight_layout()
+    FigureCanvasAgg(fig)
+    fig.savefig(path + ".tmp", dpi=PNG_DPI, format="png")  # whole, then renamed: never half a PNG
+    os.replace(path + ".tmp", path)
+    print(path)
+
+
+def scene(ax, rows, variant):
+    """The BS, the GUs and the area of one variant's scenario."""
+    for r in rows:
+        if r["variant"] != variant:
+            continue
+        x, y = number(r, "x"), number(r, "y")
+        if r["kind"] == "bs":
+            ax.scatter([x], [y], marker="^", s=80, color="black", zorder=3)
+            ax.annotate("BS", (x, y), fontsize=7, xytext=(-14, -10), textcoords="offset points")
+        elif r["kind"] == "gu":
+            ax.scatter([x], [y], marker="s", s=20, color="gray", zorder=3)
+            ax.annotate(f"GU{r['id']}", (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    area = {r["id"]: (number(r, "x"), number(r, "y")) for r in rows
+            if r["variant"] == variant and r["kind"] == "area"}
+    if "min" in area and "max" in area:
+        ax.set_xlim(area["min"][0] - 50, area["max"][0] + 50)
+        ax.set_ylim(area["min"][1] - 50, area["max"][1] + 50)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+
+
+def paths(ax, rows, variant, hop_markers):
+    """Each UAV's path; with hop_markers, hollow circles for U2B slots, filled for U2U."""
+    for k, (uav, group) in enumerate(by([r for r in rows if r["variant"] == variant],
+                                        "uav").items()):
+        colour = COLOURS[k % len(COLOURS)]
+        xs = [number(r, "x") for r in group]
+        ys = [number(r, "y") for r in group]
+        ax.plot(xs, ys, color=colour, linewidth=1, label=f"UAV {uav}")
+        if hop_markers:
+            u2b = [r for r in group if r["next_hop"] == "0"]
+            u2u = [r for r in group if r["next_hop"] != "0"]
+            ax.scatter([number(r, "x") for r in u2b], [number(r, "y") for r in u2b], s=14,
+                       edgecolors=colour, **U2B_MARKER)
+            ax.scatter([number(r, "x") for r in u2u], [number(r, "y") for r in u2u], s=14,
+                       color=colour, marker="o")
+        else:
+            ax.scatter(xs[-1:], ys[-1:], color=colour, s=20)
+    ax.legend(fontsize=7)
+
+
+# ---- the figures ------------------------------------------------------------------------------
+
+
+def fig3_trajectories(root):
+    rows, sc = read_table(root, "fig3_paths.csv"), read_table(root, "fig3_scene.csv")
+    variants = list(by(rows, "variant"))
+    shown = [v for v in ("bo", "layered", "bo_maddpg", "bo_maddpg_same") if v in variants]
+    shown = shown or variants
+    fig, axes = figure(len(shown), 4.2, 4.2)
+    for ax, v in zip(axes, shown):
+        scene(ax, sc, v)
+        paths(ax, rows, v, hop_markers=False)
+        seed = next(r["seed"] for r in rows if r["variant"] == v)
+        ax.set_title(f"{v} (seed {seed}, last evaluation)", fontsize=9)
+    save(fig, root, "fig3_trajectories")
+
+
+def fig4_sensed(root):
+    total = read_table(root, "fig4_cumulative.csv")
+    fig, axes = figure(2)
+    for ax, case, suffix in ((axes[0], "case I (random starts)", ""),
+                             (axes[1], "case II (one start)", "_same")):
+        variants = [v for v in by(total, "variant")
+                    if (v.endswith("_same") if suffix else not v.endswith("_same"))]
+        bands(ax, total, "slot", 1e-6, only=variants)
+        ax.set_title(f"cumulative sensed data, {case}", fontsize=9)
+        ax.set_xlabel("slot")
+        ax.set_ylabel("Mbit")
+    save(fig, root, "fig4_sensed")
+
+
+def fig5_convergence(root):
+    reward, variance = read_table(root, "fig5_reward.csv"), read_table(root, "fig5_variance.csv")
+    fig, axes = figure(2)
+    bands(axes[0], reward, "episode")
+    axes[0].set_title("(a) evaluation reward", fontsize=9)
+    axes[0].set_xlabel("training episodes")
+    axes[0].set_ylabel("reward (sum over UAVs)")
+    bands(axes[1], variance, "episode")
+    axes[1].set_title("(b) variance of the training reward, sliding window", fontsize=9)
+    axes[1].set_xlabel("training episode")
+    axes[1].set_yscale("symlog")
+    save(fig, root, "fig5_convergence")
+
+
+def fig6_formation(root):
+    rows = read_table(root, "fig6_paths.csv")
+    variant = next(iter(by(rows, "variant")))
+    fig, axes = figure(2)
+    paths(axes[0], rows, variant, hop_markers=True)
+    axes[0].set_aspect("equal")
+    axes[0].set_title("(a) formation: hollow = U2B, filled = U2U", fontsize=9)
+    axes[0].set_xlabel("x (m)")
+    axes[0].set_ylabel("y (m)")
+    for k, (uav, group) in enumerate(by([r for r in rows if r["variant"] == variant],
+                                        "uav").items()):
+        axes[1].plot([number(r, "slot") for r in group],
+                     [number(r, "buffer_bits") / 1e6 for r in group],
+                     color=COLOURS[k % len(COLOURS)], label=f"UAV {uav}")
+    axes[1].set_title("(b) the UAVs' buffers", fontsize=9)
+    axes[1].set_xlabel("slot")
+    axes[1].set_ylabel("Mbit")
+    axes[1].legend(fontsize=7)
+    axes[1].grid(alpha=0.3)
+    save(fig, root, "fig6_formation")
+
+
+def fig7_costs(root):
+    rows = read_table(root, "fig7_costs.csv")
+    variant = next(iter(by(rows, "variant")))
+    fig, axes = figure(2)
+    for col, ax, title in (("cost_c", axes[0], "(a) cost c_i(t), eq. 13"),
+                           ("balance_b", axes[1], "(b) load balance b_i(t), eq. 12 (s)")):
+        for k, (uav, group) in enumerate(by([r for r in rows if r["variant"] == variant],
+                                            "uav").items()):
+            ax.plot([number(r, "slot") for r in group], [number(r, col) for r in group],
+                    color=COLOURS[k % len(COLOURS)], label=f"UAV {uav}")
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("slot")
+        ax.set_yscale("symlog")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    save(fig, root, "fig7_costs")
+
+
+def fig8_strategies(root):
+    reward, buffer = read_table(root, "fig8_reward.csv"), read_table(root, "fig8_max_buffer.csv")
+    fig, axes = figure(2)
+    bands(axes[0], reward, "episode")
+    axes[0].set_title("(a) evaluation reward per formation strategy", fontsize=9)
+    axes[0].set_xlabel("training episodes")
+    bands(axes[1], buffer, "slot", 1e-6)
+    axes[1].set_title("(b) largest UAV buffer, last evaluation", fontsize=9)
+    axes[1].set_xlabel("slot")
+    axes[1].set_ylabel("Mbit")
+    save(fig, root, "fig8_strategies")
+
+
+def fig9_completion(root):
+    remaining, completion = (read_table(root, "fig9_remaining.csv"),
+                             read_table(root, "fig9_completion.csv"))
+    fig, axes = figure(2)
+    bands(axes[0], remaining, "slot", 1e-6)
+    axes[0].set_title("(a) data remaining at GUs and UAVs, last evaluation", fontsize=9)
+    axes[0].set_xlabel("slot")
+    axes[0].set_ylabel("Mbit")
+    for k, (strategy, group) in enumerate(by(completion, "strategy").items()):
+        xs = [number(r, "workload_bits_per_gu") / 1e6 for r in group]
+        colour = COLOURS[k % len(COLOURS)]
+        axes[1].plot(xs, [number(r, "mean") for r in group], marker="o", color=colour,
+                     label=strategy)
+        axes[1].fill_between(xs, [number(r, "low") for r in group],
+                             [number(r, "high") for r in group], color=colour, alpha=0.2,
+                             linewidth=0)
+    axes[1].set_title("(b) completion slot (T + 1 if not completed)", fontsize=9)
+    axes[1].set_xlabel("workload per GU (Mbit)")
+    axes[1].set_ylabel("slot")
+    axes[1].legend(fontsize=7)
+    axes[1].grid(alpha=0.3)
+    save(fig, root, "fig9_completion")
+
+
+FIGURES = {f.__name__: f for f in (fig3_trajectories, fig4_sensed, fig5_convergence,
+                                   fig6_formation, fig7_costs, fig8_strategies, fig9_completion)}
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    if Figure is None:
+        print("skyweave experiment draw: error: matplotlib is missing "
+              "(apt install python3-matplotlib)", file=sys.stderr)
+        return 1
+    root, names = argv[1], argv[2:]
+    status = 0
+    for name in names:
+        if name not in FIGURES:
+            print(f"skyweave experiment draw: error: no drawing for figure {name} "
+                  f"(known: {', '.join(FIGURES)})", file=sys.stderr)
+            status = 2
+            continue
+        try:
+            FIGURES[name](root)
+        except TableError as e:
+            print(f"skyweave experiment draw: error: {name}: {e}", file=sys.stderr)
+            status = 2
+        except OSError as e:
+            print(f"skyweave experiment draw: error: {name}: {e}", file=sys.stderr)
+            status = max(status, 1)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
