@@ -165,8 +165,7 @@ void EnvRole::step(Port& out) {
   env_.step(actions);
   record_slot(env_.state(), changed, stats_);
 
-  // Evaluation episodes stay out of slots.csv, whose episodes are episodes.csv's.
-  if (!plan_.eval) add_slot_rows(id, sources);
+  add_slot_rows(id, sources);
   slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
   if (!env_.episode_over()) {
     // The next slot first: the rows go to the launcher only, off the slot's critical path (they
@@ -196,8 +195,12 @@ void EnvRole::add_slot_rows(SlotId id, const std::vector<msg::ActionSource>& sou
   if (rows_.rows().empty()) {
     rows_.run_id() = run_id_;
     rows_.source() = "env";
-    rows_.kind(msg::MetricsKind::SLOT);
-    rows_.episode(static_cast<std::uint32_t>(plan_.train_episode));  // episodes.csv's numbering
+    // An evaluation's rows are told apart so that they stay out of slots.csv (whose episodes are
+    // episodes.csv's) and go to eval_slots.csv. A sample never mixes the two: the rows go out at
+    // every episode's end.
+    rows_.kind(plan_.eval ? msg::MetricsKind::EVAL_SLOT : msg::MetricsKind::SLOT);
+    // episodes.csv's numbering; an evaluation's: eval.csv's (the training episodes before it).
+    rows_.episode(static_cast<std::uint32_t>(plan_.train_episode));
     rows_.slot(id.slot);
   }
   for (int i = 1; i <= config_.scenario.uavs.count; ++i) {

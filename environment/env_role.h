@@ -23,8 +23,8 @@ namespace skyweave {
 
 // Learning runs (learn.algo): every observation carries the features o_i; a training episode ends
 // with a terminal observation (slot = the number of slots stepped, done = true) that completes the
-// UAVs' last transitions; evaluation episodes (EpisodeSchedule) send no slot rows and end with an
-// EVAL_EPISODE row instead of an EPISODE row.
+// UAVs' last transitions; evaluation episodes (EpisodeSchedule) send their slot rows as EVAL_SLOT
+// instead of SLOT and end with an EVAL_EPISODE row instead of an EPISODE row.
 class EnvRole final : public Role {
  public:
   // `episodes` training episodes; `first_episode`: the wire episode to start at (a resumed run).
@@ -51,12 +51,12 @@ class EnvRole final : public Role {
   void step(Port& out);
   void end_run(Port& out);
   void publish_observations(bool done, Port& out);
-  // Adds the slot's rows of slots.csv (and decisions.csv), with the formation scores in force, to
-  // rows_; publish_rows sends what rows_ holds. The rows go out in batches of rows_per_sample_
-  // (every UAV's row of up to 64 slots) and at the end of each episode: one sample per slot cost
-  // the launcher a wake-up and the env a write every slot (some 12 % of the slot's floor, README
-  // "The swarm over Fast DDS"), and the collector writes slots.csv per finished episode only, so a
-  // crash loses no more.
+  // Adds the slot's rows of slots.csv (and decisions.csv) or, in an evaluation episode, of
+  // eval_slots.csv, with the formation scores in force, to rows_; publish_rows sends what rows_
+  // holds. The rows go out in batches of rows_per_sample_ (every UAV's row of up to 64 slots) and
+  // at the end of each episode: one sample per slot cost the launcher a wake-up and the env a
+  // write every slot (some 12 % of the slot's floor, README "The swarm over Fast DDS"), and the
+  // collector writes slots.csv per finished episode only, so a crash loses no more.
   void add_slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources);
   void publish_rows(Port& out);
   void start_episode();

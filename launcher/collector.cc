@@ -27,6 +27,9 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
   }
   if (config_.learn.eval_every > 0) {
     eval_csv_.emplace(prepare(run, "eval.csv", eval_csv_header(), options_.resumed_after));
+    // Its `episode` is eval.csv's, so a resumed run cuts both back to the same evaluations.
+    eval_slots_csv_.emplace(
+        prepare(run, "eval_slots.csv", eval_slots_csv_header(), options_.resumed_after));
   }
   if (uavs_arbitrate(config_)) {
     decisions_csv_.emplace(
@@ -60,6 +63,8 @@ void Collector::on_message(const Message& m, Port&) {
       return on_final(*metrics);
     case msg::MetricsKind::EVAL_EPISODE:
       return on_eval_episode(*metrics);
+    case msg::MetricsKind::EVAL_SLOT:
+      return on_eval_slot_rows(*metrics);
   }
 }
 
@@ -97,8 +102,23 @@ void Collector::on_episode(const msg::Metrics& m) {
   }
 }
 
+void Collector::on_eval_slot_rows(const msg::Metrics& m) {
+  if (!eval_slots_csv_) return;
+  // An evaluation's episodes come one after the other, each one's rows before its EVAL_EPISODE
+  // row (one reliable writer), so the trial is the count of that evaluation's episodes in so far.
+  // Its slots are not counted in slots_: summary.json's slots/s is over the training slots.
+  const int trial = static_cast<int>(eval_batch_.size());
+  for (const msg::SlotRow& row : m.rows()) {
+    append_eval_slot_row(static_cast<int>(m.episode()), trial, static_cast<int>(row.slot()),
+                         slot_record(row), eval_rows_);
+  }
+}
+
 void Collector::on_eval_episode(const msg::Metrics& m) {
   if (!eval_csv_) return;
+  // Like slots.csv per training episode: the episode's rows in one block, before its summary.
+  eval_slots_csv_->append(eval_rows_);
+  eval_rows_.clear();
   eval_batch_.push_back(episode_stats(static_cast<int>(m.episode()), m.episode_row()));
   if (static_cast<int>(eval_batch_.size()) < config_.learn.eval_episodes) return;
   std::string row;

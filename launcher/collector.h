@@ -1,5 +1,6 @@
 // The launcher's role (docs/outputs.md): gathers the metrics topic into the run directory.
-// slots.csv and episodes.csv grow episode by episode (whole blocks, never a torn line), the
+// slots.csv and episodes.csv grow episode by episode, eval_slots.csv evaluation episode by
+// evaluation episode and eval.csv evaluation by evaluation (whole blocks, never a torn line), the
 // FINAL figures of every process go into summary.json when the last one is in. Run in-process by
 // `skyweave sim` and over DDS by `skyweave swarm`, so both write the very same bytes.
 #pragma once
@@ -57,6 +58,7 @@ class Collector final : public Role {
                                        const std::string& header, int resumed_after);
   void on_slot_rows(const msg::Metrics& m);
   void on_episode(const msg::Metrics& m);
+  void on_eval_slot_rows(const msg::Metrics& m);
   void on_eval_episode(const msg::Metrics& m);
   void on_final(const msg::Metrics& m);
 
@@ -65,11 +67,13 @@ class Collector final : public Role {
   CollectorOptions options_;
   RunDirectory::AppendFile episodes_csv_;
   RunDirectory::AppendFile slots_csv_;
-  std::optional<RunDirectory::AppendFile> eval_csv_;       // runs with evaluations only
-  std::optional<RunDirectory::AppendFile> decisions_csv_;  // BO-MADDPG runs only
-  std::string decisions_;                                  // this episode's decisions.csv rows
-  std::vector<EpisodeStats> eval_batch_;                   // the evaluation in progress
-  std::string rows_;                                       // this episode's slots.csv rows
+  std::optional<RunDirectory::AppendFile> eval_csv_;        // runs with evaluations only
+  std::optional<RunDirectory::AppendFile> eval_slots_csv_;  // the same
+  std::optional<RunDirectory::AppendFile> decisions_csv_;   // BO-MADDPG runs only
+  std::string decisions_;                                   // this episode's decisions.csv rows
+  std::vector<EpisodeStats> eval_batch_;                    // the evaluation in progress
+  std::string eval_rows_;  // this evaluation episode's eval_slots.csv rows
+  std::string rows_;       // this episode's slots.csv rows
   std::vector<EpisodeStats> episodes_;
   long long slots_ = 0;
   std::optional<Progress> progress_;

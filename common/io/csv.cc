@@ -6,6 +6,7 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace skyweave {
 
@@ -98,17 +99,39 @@ void append_decision_row(int episode, int slot, const SlotRecord& r, const Decis
                  r.action_src);
 }
 
+namespace {
+
+// slots.csv's first column, which eval_slots.csv follows with the trial.
+constexpr std::string_view kEpisodeColumn = "episode,";
+
+// A slots.csv row from `slot` on: the columns slots.csv and eval_slots.csv share.
+void append_slot_columns(int slot, const SlotRecord& r, std::string& out) {
+  fmt::format_to(std::back_inserter(out),
+                 "{},{},{:.3f},{:.3f},{},{:.3f},{:.3f},{},{},{},{},{:.6f},{:.6g},{:.6g},{}\n", slot,
+                 r.uav, r.x, r.y, r.buffer_bits, r.energy_j, r.battery_j, r.sensed_bits,
+                 r.sent_bits, r.next_hop, format_channels(r.channels), r.reward, r.cost_c,
+                 r.balance_b, r.action_src);
+}
+
+}  // namespace
+
 std::string slots_csv_header() {
   return "episode,slot,uav,x,y,buffer_bits,energy_j,battery_j,sensed_bits,sent_bits,next_hop,"
          "channels,reward,cost_c,balance_b,action_src\n";
 }
 
 void append_slot_row(int episode, int slot, const SlotRecord& r, std::string& out) {
-  fmt::format_to(std::back_inserter(out),
-                 "{},{},{},{:.3f},{:.3f},{},{:.3f},{:.3f},{},{},{},{},{:.6f},{:.6g},{:.6g},{}\n",
-                 episode, slot, r.uav, r.x, r.y, r.buffer_bits, r.energy_j, r.battery_j,
-                 r.sensed_bits, r.sent_bits, r.next_hop, format_channels(r.channels), r.reward,
-                 r.cost_c, r.balance_b, r.action_src);
+  fmt::format_to(std::back_inserter(out), "{},", episode);
+  append_slot_columns(slot, r, out);
+}
+
+std::string eval_slots_csv_header() {
+  return std::string(kEpisodeColumn) + "trial," + slots_csv_header().substr(kEpisodeColumn.size());
+}
+
+void append_eval_slot_row(int episode, int trial, int slot, const SlotRecord& r, std::string& out) {
+  fmt::format_to(std::back_inserter(out), "{},{},", episode, trial);
+  append_slot_columns(slot, r, out);
 }
 
 }  // namespace skyweave

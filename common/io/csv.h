@@ -1,5 +1,6 @@
-// The rows of episodes.csv and slots.csv (docs/outputs.md). Numbers are printed with fixed,
-// locale-free formats so that equal runs give byte-identical files.
+// The rows of episodes.csv, slots.csv, eval.csv, eval_slots.csv and decisions.csv
+// (docs/outputs.md). Numbers are printed with fixed, locale-free formats so that equal runs give
+// byte-identical files.
 #pragma once
 
 #include <cstdint>
@@ -49,5 +50,11 @@ void append_decision_row(int episode, int slot, const SlotRecord& r, const Decis
 
 std::string slots_csv_header();
 void append_slot_row(int episode, int slot, const SlotRecord& r, std::string& out);
+
+// eval_slots.csv: slots.csv's rows for the evaluation episodes, `episode` as in eval.csv and
+// `trial` = 0..learn.eval_episodes-1 within that evaluation; the other columns are slots.csv's,
+// formatted by the same code so the two files read alike.
+std::string eval_slots_csv_header();
+void append_eval_slot_row(int episode, int trial, int slot, const SlotRecord& r, std::string& out);
 
 }  // namespace skyweave

@@ -1,5 +1,6 @@
 // episodes.csv rows written by append_episode_row and read back by read_episode_rows (a resumed
-// run's summary reads the episodes before its checkpoint from the file).
+// run's summary reads the episodes before its checkpoint from the file); eval_slots.csv rows are
+// slots.csv's with the trial after the episode.
 #include "common/io/csv.h"
 
 #include <gtest/gtest.h>
@@ -63,6 +64,35 @@ TEST(EpisodesCsv, ABadRowNamesItsLine) {
   const std::string short_row =
       write_temp("short-episodes.csv", episodes_csv_header(1) + "0,1.0\n");
   EXPECT_THROW(read_episode_rows(short_row, 1), std::runtime_error);
+}
+
+TEST(EvalSlotsCsv, IsSlotsCsvWithTheTrialAfterTheEpisode) {
+  EXPECT_EQ(eval_slots_csv_header(),
+            "episode,trial,slot,uav,x,y,buffer_bits,energy_j,battery_j,sensed_bits,sent_bits,"
+            "next_hop,channels,reward,cost_c,balance_b,action_src\n");
+  SlotRecord r;
+  r.uav = 2;
+  r.x = 12.5;
+  r.y = -3.25;
+  r.buffer_bits = 4096;
+  r.energy_j = 1.5;
+  r.battery_j = 9000;
+  r.sensed_bits = 100;
+  r.sent_bits = 50;
+  r.next_hop = 1;
+  r.channels = 0b101;
+  r.reward = -0.125;
+  r.cost_c = 2.5e6;
+  r.balance_b = 0.75;
+  r.action_src = "actor";
+  std::string slots, eval;
+  append_slot_row(3, 7, r, slots);
+  append_eval_slot_row(3, 1, 7, r, eval);
+  EXPECT_EQ(slots,
+            "3,7,2,12.500,-3.250,4096,1.500,9000.000,100,50,1,1;3,-0.125000,2.5e+06,0.75,actor\n");
+  EXPECT_EQ(eval,
+            "3,1,7,2,12.500,-3.250,4096,1.500,9000.000,100,50,1,1;3,-0.125000,2.5e+06,0.75,"
+            "actor\n");
 }
 
 }  // namespace

@@ -50,12 +50,17 @@ TEST(ResumeCli, ResumingAFinishedRunChangesNothing) {
                 .exit_code,
             0);
   const std::string episodes = read_file(run / "episodes.csv"), evals = read_file(run / "eval.csv"),
+                    eval_slots = read_file(run / "eval_slots.csv"),
                     checkpoint = read_file(run / "checkpoints" / "checkpoint.bin");
   ASSERT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 3);
+  // The header and 3 evaluations of one 20-slot episode of 3 UAVs (the paper's N).
+  ASSERT_EQ(std::count(eval_slots.begin(), eval_slots.end(), '\n'), 1 + 3 * 20 * 3);
   const auto r = run_skyweave("sim --resume " + run.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_file(run / "episodes.csv"), episodes);
   EXPECT_EQ(read_file(run / "eval.csv"), evals);
+  // The last evaluation (episode 3) is redone: cut back to the two before it, then written again.
+  EXPECT_EQ(read_file(run / "eval_slots.csv"), eval_slots);
   EXPECT_EQ(read_file(run / "checkpoints" / "checkpoint.bin"), checkpoint);
 }
 

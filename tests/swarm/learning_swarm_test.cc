@@ -1,6 +1,7 @@
 // Learning over real processes and real Fast DDS: BO-MADDPG trained in a swarm equals
-// the same training in `skyweave sim` byte for byte (episodes, evaluations, the final checkpoint),
-// and a swarm killed after a checkpoint and resumed ends identical to an uninterrupted run.
+// the same training in `skyweave sim` byte for byte (episodes, evaluations and their slots, the
+// final checkpoint), and a swarm killed after a checkpoint and resumed ends identical to an
+// uninterrupted run.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -22,17 +23,19 @@ using testing::run_skyweave;
 using testing::scratch;
 namespace fs = std::filesystem;
 
-// Small networks and batches keep the sanitizer build quick; the protocol is the same.
+// Small networks and batches keep the sanitizer build quick; the protocol is the same. Two
+// episodes per evaluation: eval_slots.csv numbers them (trial) within it.
 std::string training_args(int episodes) {
   return "--config " + kPaper + " --uavs 3 --seed 7 --algo bo_maddpg --episodes " +
          std::to_string(episodes) +
-         " --eval-every 1 --set episode.slots=30 --set learn.batch=16 --set learn.sync_every=7 "
-         "--set learn.checkpoint_every=2 --set learn.actor_hidden=[16,16] "
+         " --eval-every 1 --eval-episodes 2 --set episode.slots=30 --set learn.batch=16 "
+         "--set learn.sync_every=7 --set learn.checkpoint_every=2 --set learn.actor_hidden=[16,16] "
          "--set learn.critic_hidden=[16,16] --set clock.stall_s=30";
 }
 
 void expect_same_files(const fs::path& a, const fs::path& b) {
-  for (const char* f : {"episodes.csv", "slots.csv", "eval.csv", "checkpoints/checkpoint.bin"}) {
+  for (const char* f :
+       {"episodes.csv", "slots.csv", "eval.csv", "eval_slots.csv", "checkpoints/checkpoint.bin"}) {
     const std::string x = read_file(a / f), y = read_file(b / f);
     ASSERT_GT(x.size(), 50u) << a / f;
     EXPECT_TRUE(x == y) << f << " differs between " << a << " and " << b;
