@@ -36,13 +36,15 @@ bs:
   height: 25
 
 # Radio: K sub-channels of bandwidth B in Hz, path-loss exponent alpha, carrier f_c in Hz,
-# noise power per sub-channel in dBm.
+# noise power per sub-channel in dBm; near_field_m: distances below it count as it in the path
+# gain beta0 d^-alpha (beta0 is the gain at 1 m; co-located UAVs would get an infinite gain).
 radio:
   subchannels: 3
   bandwidth_hz: 1e6
   path_loss_exponent: 2
   carrier_hz: 2e9
   noise_dbm: -90
+  near_field_m: 1
 
 # GU coverage of a UAV: horizontal radius in m and minimum G2U SNR in dB.
 coverage:

@@ -197,6 +197,8 @@ std::vector<SchemaEntry> build_schema() {
              "carrier frequency f_c (sets beta0)"),
       number("radio.noise_dbm", SKYWEAVE_FIELD(scenario.radio.noise_dbm), "-90", "dBm", any,
              "noise power per sub-channel"),
+      number("radio.near_field_m", SKYWEAVE_FIELD(scenario.radio.near_field_m), "1", "m", positive,
+             "distances below it count as it in the path gain (co-located UAVs)"),
       number("coverage.radius_m", SKYWEAVE_FIELD(scenario.coverage.radius_m), "250", "m",
              non_negative, "horizontal reach of a UAV over GUs"),
       number("coverage.min_snr_db", SKYWEAVE_FIELD(scenario.coverage.min_snr_db), "0", "dB", any,

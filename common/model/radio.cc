@@ -1,5 +1,6 @@
 #include "common/model/radio.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace skyweave {
@@ -21,12 +22,14 @@ NodePositions node_positions(const Scenario& s, const std::vector<Vec2>& uav_pos
 
 namespace {
 double path_gain(const Scenario& s, const RadioConstants& rc, double distance_m) {
-  return rc.beta0 * std::pow(distance_m, -s.radio.path_loss_exponent);
+  return rc.beta0 *
+         std::pow(std::max(distance_m, s.radio.near_field_m), -s.radio.path_loss_exponent);
 }
 // beta0 d^-alpha from the squared distance; the paper's alpha = 2 needs neither sqrt nor pow,
 // which is most of the cost of the O(N^2 K) interference sum.
 double path_gain_sq(const Scenario& s, const RadioConstants& rc, double distance_sq) {
   const double alpha = s.radio.path_loss_exponent;
+  distance_sq = std::max(distance_sq, s.radio.near_field_m * s.radio.near_field_m);
   return alpha == 2.0 ? rc.beta0 / distance_sq : rc.beta0 * std::pow(distance_sq, -0.5 * alpha);
 }
 }  // namespace

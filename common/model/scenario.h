@@ -47,6 +47,9 @@ struct Radio {
   double carrier_hz = 2e9;          // f_c; beta0 = (c / (4 pi f_c))^2
   double noise_dbm = -90.0;         // delta_k^2, per sub-channel
   double gu_tx_power_dbm = 23.0;    // q
+  // Distances below it count as it in beta0 d^-alpha: the far-field gain is infinite at d = 0
+  // (co-located UAVs: one start point, one line flown), and the paper is silent on it.
+  double near_field_m = 1.0;
 };
 
 struct Coverage {

@@ -526,6 +526,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "radio.path_loss_exponent",
                                          "radio.carrier_hz",
                                          "radio.noise_dbm",
+                                         "radio.near_field_m",
                                          "coverage.radius_m",
                                          "coverage.min_snr_db",
                                          "slot.fly_s",

@@ -84,5 +84,24 @@ TEST(Radio, PowerSplitsOverTheChannelsOfALink) {
   EXPECT_NEAR(link_rates_bps(s, rc, nodes, f, {true})[0], expected, 1e-3);
 }
 
+TEST(Radio, CoLocatedUavsLinkAtTheNearFieldDistance) {
+  Scenario s;
+  const RadioConstants rc = radio_constants(s);
+  // UAVs 1 and 2 at one point, UAV 3 0.5 m away: the far-field gain would be infinite at d = 0;
+  // below radio.near_field_m = 1 m the distance counts as 1 m: SNR = 0.199526 * 1.42285e-4 /
+  // 1e-12 = 2.83899e7, rate = 1e6 log2(1 + 2.83899e7) = 24.7589 Mbit/s on one channel.
+  const NodePositions nodes = node_positions(s, {{0, 0}, {0, 0}, {0.5, 0}});
+  EXPECT_NEAR(single_channel_rate_bps(s, rc, nodes, 1, 2), 24.7589e6, 1e2);
+  EXPECT_NEAR(single_channel_rate_bps(s, rc, nodes, 3, 2), shannon_bps(watt(23), 1.0), 1e-3);
+  // On the full SINR path too: UAV 1 -> 2 on channel 1 alone, finite and equal to the 1 m rate.
+  Formation f(3);
+  f.link(1) = {2, channel_bit(1)};
+  const auto rates = link_rates_bps(s, rc, nodes, f, {true, false, false});
+  EXPECT_NEAR(rates[0], shannon_bps(watt(23), 1.0), 1e-3);
+  // A larger near field: at 20 m, SNR = 2.83899e7 / 400 = 70974.8, rate = 16.1150 Mbit/s.
+  s.radio.near_field_m = 20;
+  EXPECT_NEAR(single_channel_rate_bps(s, rc, nodes, 1, 2), 16.1150e6, 1e2);
+}
+
 }  // namespace
 }  // namespace skyweave
