@@ -1,5 +1,6 @@
 #include "common/io/config_resolve.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -45,7 +46,14 @@ Vec2 uniform_point(const Area& a, Rng& rng) {
 std::vector<Vec2> resolve_uav_start(const ConfigDraft& d) {
   const Scenario& s = d.config.scenario;
   const auto count = static_cast<std::size_t>(s.uavs.count);
-  if (d.uav_start_mode == "same") return std::vector<Vec2>(count, d.bs_position.point);
+  if (d.uav_start_mode == "same") {
+    // A BS away from the service area (section VI: "far away ... in the upper right corner"): the
+    // UAVs take off from the area's point nearest it, since they fly inside the area only.
+    const Vec2 bs = d.bs_position.point;
+    const Vec2 nearest{std::clamp(bs.x, s.area.x_min_m, s.area.x_max_m),
+                       std::clamp(bs.y, s.area.y_min_m, s.area.y_max_m)};
+    return std::vector<Vec2>(count, nearest);
+  }
   std::vector<Vec2> start;
   if (d.uav_start_mode == "random") {
     Rng rng = streams::uav_starts(s.seed);
@@ -173,7 +181,6 @@ Config resolve_config(ConfigDraft draft) {
   check_area(draft);
   check_discovery(draft);
   resolve_learned_formation(draft);
-  check_inside(draft.config.scenario.area, draft.bs_position);
   std::vector<Vec2> start = resolve_uav_start(draft);
   std::vector<GroundUser> gus = resolve_gus(draft);
   std::vector<std::vector<Vec2>> waypoints = resolve_waypoints(draft);

@@ -180,9 +180,10 @@ std::vector<SchemaEntry> build_schema() {
        write_gu_data_bits},
       number("gus.tx_power_dbm", SKYWEAVE_FIELD(scenario.radio.gu_tx_power_dbm), "23", "dBm", any,
              "GU transmit power q"),
-      {"bs.position", "[x, y]", "[1000, 1000]", "m", inside, "ground position of the base station",
-       [inside](const ConfigValue& v, ConfigDraft& d) {
-         d.bs_position = {read_point(v, inside), v.key, v.origin};
+      {"bs.position", "[x, y]", "[1000, 1000]", "m", "[x, y], inside the area or not",
+       "ground position of the base station",
+       [](const ConfigValue& v, ConfigDraft& d) {
+         d.bs_position = {read_point(v, "[x, y], inside the area or not"), v.key, v.origin};
        },
        [](const Config& c) { return point_node(c.scenario.bs.position); }},
       number("bs.height", SKYWEAVE_FIELD(scenario.bs.height_m), "25", "m", non_negative,

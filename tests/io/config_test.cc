@@ -221,8 +221,8 @@ TEST(Config, QuotedNumberIsAString) {
 
 TEST(Config, MapWhereListBelongs) {
   EXPECT_EQ(error_of("bs:\n  position: {x: 1, y: 2}\n"),
-            "config error: s.yaml:2: bs.position: a map is not a list (allowed: [x, y] inside the "
-            "area)");
+            "config error: s.yaml:2: bs.position: a map is not a list (allowed: [x, y], inside the "
+            "area or not)");
 }
 
 TEST(Config, ListWhereSectionBelongs) {
@@ -233,7 +233,7 @@ TEST(Config, ListWhereSectionBelongs) {
 TEST(Config, PointWithThreeValuesIsAnError) {
   EXPECT_EQ(error_of("bs:\n  position: [1, 2, 3]\n"),
             "config error: s.yaml:2: bs.position: a list of 3 values is not an [x, y] pair "
-            "(allowed: [x, y] inside the area)");
+            "(allowed: [x, y], inside the area or not)");
 }
 
 TEST(Config, IntegerKeyRejectsFractionButAcceptsExponent) {
@@ -295,16 +295,17 @@ TEST(Config, GuOutsideAreaNamesIndexAndLine) {
             "in [-1000, 1000], y in [-1000, 1000])");
 }
 
-TEST(Config, BsOutsideAreaNamesLine) {
-  EXPECT_EQ(error_of("bs:\n  height: 10\n  position: [0, -1000.5]\n"),
-            "config error: s.yaml:3: bs.position: (0, -1000.5) is outside the area (allowed: x in "
-            "[-1000, 1000], y in [-1000, 1000])");
-}
-
-TEST(Config, DefaultBsOutsideShrunkAreaSaysDefault) {
-  EXPECT_EQ(error_of("area: {x_max_m: 500, y_max_m: 500}\n"),
-            "config error: s.yaml: bs.position: the default (1000, 1000) is outside the area "
-            "(allowed: x in [-1000, 500], y in [-1000, 500])");
+TEST(Config, BsOutsideTheAreaStartsSameUavsAtTheNearestAreaPoint) {
+  // BS at (1500, 1300), away from the upper right corner: the UAVs start at (1000, 1000).
+  const Config far = parse_config("bs:\n  position: [1500, 1300]\n", "s.yaml");
+  EXPECT_EQ(far.scenario.bs.position, (Vec2{1500.0, 1300.0}));
+  EXPECT_EQ(far.scenario.uavs.start, std::vector<Vec2>(3, Vec2{1000.0, 1000.0}));
+  // Below the area's middle and to the left of it: only y is clamped, to -1000.
+  const Config below = parse_config("bs:\n  position: [0, -1600]\n", "s.yaml");
+  EXPECT_EQ(below.scenario.uavs.start, std::vector<Vec2>(3, Vec2{0.0, -1000.0}));
+  // The default BS (1000, 1000) outside a shrunk area: the area's corner (500, 500).
+  const Config shrunk = parse_config("area: {x_max_m: 500, y_max_m: 500}\n", "s.yaml");
+  EXPECT_EQ(shrunk.scenario.uavs.start, std::vector<Vec2>(3, Vec2{500.0, 500.0}));
 }
 
 TEST(Config, UavStartLengthMustEqualCount) {
@@ -385,8 +386,8 @@ TEST(Config, SetErrorNamesOverrideIndex) {
             "config error: --set:2: gus.positions[1]: (5000, 0) is outside the area (allowed: x "
             "in [-1000, 1000], y in [-1000, 1000])");
   EXPECT_EQ(error_of("{}", {"bs.position={a: 1}"}),
-            "config error: --set:1: bs.position: a map is not a list (allowed: [x, y] inside the "
-            "area)");
+            "config error: --set:1: bs.position: a map is not a list (allowed: [x, y], inside the "
+            "area or not)");
 }
 
 TEST(Config, SetWithoutEqualsIsAnError) {
