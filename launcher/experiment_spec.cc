@@ -11,6 +11,7 @@
 
 #include "common/io/config.h"
 #include "launcher/figures/figures.h"
+#include "uav_agent/planners/registry.h"
 
 namespace skyweave {
 namespace {
@@ -83,6 +84,67 @@ class Reader {
   std::string source_;
 };
 
+// One `grid` key: the config key and each value as --set would take it, with its name part.
+struct GridAxis {
+  std::string key;
+  std::vector<std::pair<std::string, std::string>> values;  // (YAML text, name part)
+};
+
+// A value as a variant-name part: [1500, 1500] -> 1500_1500; what a name may not hold is dropped.
+std::string name_part(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == ',' || c == ' ') {
+      if (!out.empty() && out.back() != '_') out += '_';
+    } else if (valid_name(std::string(1, c))) {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<GridAxis> read_grid(const Reader& r, const YAML::Node& g) {
+  if (!g.IsMap() || g.size() == 0) r.fail(g, "grid", "must be a map of KEY: [values, ...]");
+  std::vector<GridAxis> axes;
+  for (const auto& kv : g) {
+    GridAxis axis;
+    axis.key = kv.first.as<std::string>();
+    const std::string key = "grid." + axis.key;
+    if (!kv.second.IsSequence() || kv.second.size() == 0) {
+      r.fail(kv.second, key, "must be a non-empty list of values");
+    }
+    for (const auto& value : kv.second) {
+      YAML::Emitter e;
+      e << YAML::Flow << value;
+      const std::string text = e.c_str();
+      if (name_part(text).empty()) r.fail(value, key, "'" + text + "' cannot name a variant");
+      axis.values.push_back({text, name_part(text)});
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+// Every variant times every combination of the grid, the first key varying slowest: the name
+// VARIANT-V1-V2-..., the sets the variant's then KEY=V for each key.
+std::vector<ExperimentVariant> crossed(const std::vector<ExperimentVariant>& variants,
+                                       const std::vector<GridAxis>& axes) {
+  std::vector<ExperimentVariant> out = variants;
+  for (const GridAxis& axis : axes) {
+    std::vector<ExperimentVariant> next;
+    for (const ExperimentVariant& v : out) {
+      for (const auto& [text, part] : axis.values) {
+        ExperimentVariant c = v;
+        c.name += "-" + part;
+        c.sets.push_back(axis.key + "=" + text);
+        next.push_back(std::move(c));
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
 }  // namespace
 
 ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string& source,
@@ -104,7 +166,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
   }
   r.only_keys(root, "",
               {"description", "config", "set", "episodes", "eval_every", "eval_episodes", "seeds",
-               "quick", "runs", "figures"});
+               "quick", "runs", "figures", "grid"});
   if (!root["description"]) r.fail(root, "description", "missing (a one-line description)");
   spec.description = r.string(root["description"], "description");
   if (spec.description.empty() || spec.description.find('\n') != std::string::npos) {
@@ -157,7 +219,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
     const YAML::Node v = runs[i];
     const std::string key = "runs[" + std::to_string(i) + "]";
     if (!v.IsMap()) r.fail(v, key, "must be a map with a name");
-    r.only_keys(v, key + ".", {"name", "algo", "set"});
+    r.only_keys(v, key + ".", {"name", "algo", "policy", "set"});
     if (!v["name"]) r.fail(v, key + ".name", "missing");
     ExperimentVariant variant;
     variant.name = r.string(v["name"], key + ".name");
@@ -169,8 +231,27 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
       r.fail(v["name"], key + ".name", "'" + variant.name + "' is used by an earlier run");
     }
     if (v["algo"]) variant.algo = r.string(v["algo"], key + ".algo");
+    if (v["policy"]) {
+      variant.policy = r.string(v["policy"], key + ".policy");
+      const auto names = scripted_policy_names();
+      if (std::find(names.begin(), names.end(), *variant.policy) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        r.fail(v["policy"], key + ".policy",
+               "unknown policy '" + *variant.policy + "' (allowed: " + list + ")");
+      }
+    }
     if (v["set"]) variant.sets = r.sets(v["set"], key + ".set");
     spec.variants.push_back(std::move(variant));
+  }
+  if (const YAML::Node g = root["grid"]) {
+    spec.variants = crossed(spec.variants, read_grid(r, g));
+    std::set<std::string> crossed_names;
+    for (const auto& v : spec.variants) {
+      if (!crossed_names.insert(v.name).second) {
+        r.fail(g, "grid", "two combinations give the variant name '" + v.name + "'");
+      }
+    }
   }
   return spec;
 }
@@ -217,6 +298,7 @@ std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOption
       run.sets.insert(run.sets.end(), q.sets.begin(), q.sets.end());
       run.sets.insert(run.sets.end(), v.sets.begin(), v.sets.end());
       run.algo = v.algo;
+      run.policy = v.policy;
       run.episodes = q.episodes.value_or(spec.episodes);
       run.eval_every = q.eval_every ? q.eval_every : spec.eval_every;
       run.eval_episodes = q.eval_episodes ? q.eval_episodes : spec.eval_episodes;
@@ -232,6 +314,7 @@ std::vector<std::string> sim_arguments(const ExperimentRun& run) {
   if (!run.config.empty()) a.insert(a.end(), {"--config", run.config});
   for (const auto& s : run.sets) a.insert(a.end(), {"--set", s});
   if (run.algo) a.insert(a.end(), {"--algo", *run.algo});
+  if (run.policy) a.insert(a.end(), {"--policy", *run.policy});
   a.insert(a.end(), {"--episodes", std::to_string(run.episodes)});
   if (run.eval_every) a.insert(a.end(), {"--eval-every", std::to_string(*run.eval_every)});
   if (run.eval_episodes) a.insert(a.end(), {"--eval-episodes", std::to_string(*run.eval_episodes)});

@@ -5,8 +5,10 @@
 //   description: one line            episodes: 60        seeds: 5 (default)
 //   config: ../configs/paper.yaml    eval_every: 5       eval_episodes: 1
 //   set: [KEY=VALUE, ...]            quick: {episodes, seeds, eval_every, eval_episodes, set}
-//   runs: [{name: bo_maddpg, algo: bo_maddpg, set: [...]}, ...]
+//   runs: [{name: bo_maddpg, algo: bo_maddpg, set: [...]}, {name: n, policy: nearest_gu}, ...]
 //   figures: [fig5_convergence, ...]  (launcher/figures/figures.h: the tables and claims drawn)
+//   grid: {KEY: [V1, V2, ...], ...}   every run entry crossed with every combination: the variant
+//                                     NAME-V1-..., its set + KEY=V (the first key varying slowest)
 //
 // `config` is relative to the experiment file's folder. Every run gets the id VARIANT-sSEED
 // (seeds 1..K) and the directory OUT/NAME/VARIANT-sSEED.
@@ -22,8 +24,9 @@ namespace skyweave {
 
 struct ExperimentVariant {
   std::string name;
-  std::optional<std::string> algo;  // learn.algo (--algo)
-  std::vector<std::string> sets;    // KEY=VALUE, applied after the experiment's
+  std::optional<std::string> algo;    // learn.algo (--algo)
+  std::optional<std::string> policy;  // a scripted policy (--policy), e.g. nearest_gu
+  std::vector<std::string> sets;      // KEY=VALUE, applied after the experiment's
 };
 
 // The smoke version's overrides (`--quick`); unset fields keep the full version's values.
@@ -58,6 +61,7 @@ struct ExperimentRun {
   std::string config;  // empty: the defaults
   std::vector<std::string> sets;
   std::optional<std::string> algo;
+  std::optional<std::string> policy;
   int episodes = 0;
   std::optional<int> eval_every;
   std::optional<int> eval_episodes;
@@ -87,7 +91,7 @@ std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOption
                                   const std::filesystem::path& out);
 
 // The arguments of `skyweave` for the run: sim [--config C] [--set KV]... [--algo A]
-// --episodes N [--eval-every K] [--eval-episodes E] --seed S --out DIR.
+// [--policy P] --episodes N [--eval-every K] [--eval-episodes E] --seed S --out DIR.
 std::vector<std::string> sim_arguments(const ExperimentRun& run);
 
 // `program` and `args` as one POSIX shell command line, quoting what needs it.

@@ -261,8 +261,36 @@ def fig9_completion(root):
     save(fig, root, "fig9_completion")
 
 
+def regime_map(root):
+    rows, versus = (read_table(root, "regime_completion.csv"),
+                    read_table(root, "regime_eda_vs_non_coop.csv"))
+    regimes = list(by(rows, "regime"))
+    strategies = list(by(rows, "strategy"))
+    cells = {(r["regime"], r["strategy"]): number(r, "mean") for r in rows}
+    matrix = [[cells.get((g, s), math.nan) for s in strategies] for g in regimes]
+    gaps = {r["regime"]: number(r, "gap_mean") for r in versus}
+    fig = Figure(figsize=(3.0 + 1.3 * len(strategies), 1.2 + 0.32 * len(regimes)))
+    ax = fig.add_subplot(1, 1, 1)
+    image = ax.imshow(matrix, aspect="auto", cmap="viridis_r")
+    fig.colorbar(image, ax=ax, label="completion slot (mean over seeds)")
+    ax.set_xticks(range(len(strategies)), strategies, fontsize=8)
+    ax.set_yticks(range(len(regimes)),
+                  [f"{g}  (EDA-NF - non-coop: {gaps.get(g, math.nan):+.1f})" for g in regimes],
+                  fontsize=7)
+    for i, row in enumerate(matrix):
+        best = min((v for v in row if not math.isnan(v)), default=math.nan)
+        for j, v in enumerate(row):
+            if not math.isnan(v):
+                ax.text(j, i, f"{v:.0f}", ha="center", va="center", fontsize=7,
+                        color="white" if v == best else "black",
+                        fontweight="bold" if v == best else "normal")
+    ax.set_title("completion slot per strategy and regime (bold: the soonest)", fontsize=9)
+    save(fig, root, "regime_map")
+
+
 FIGURES = {f.__name__: f for f in (fig3_trajectories, fig4_sensed, fig5_convergence,
-                                   fig6_formation, fig7_costs, fig8_strategies, fig9_completion)}
+                                   fig6_formation, fig7_costs, fig8_strategies, fig9_completion,
+                                   regime_map)}
 
 
 def main(argv):

@@ -16,7 +16,8 @@
   X(fig6_formation)         \
   X(fig7_costs)             \
   X(fig8_strategies)        \
-  X(fig9_completion)
+  X(fig9_completion)        \
+  X(regime_map)
 
 namespace skyweave {
 

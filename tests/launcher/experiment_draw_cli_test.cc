@@ -37,6 +37,7 @@ const std::map<std::string, std::vector<std::string>> kTables = {
     {"fig8_strategies",
      {"fig8_reward.csv", "fig8_max_buffer.csv", "fig8_metrics.csv", "claims.csv"}},
     {"fig9_completion", {"fig9_completion.csv", "fig9_remaining.csv", "claims.csv"}},
+    {"regime_sweep", {"regime_completion.csv", "regime_eda_vs_non_coop.csv"}},
 };
 const std::map<std::string, std::vector<std::string>> kPictures = {
     {"fig3_trajectories", {"fig3_trajectories", "fig4_sensed"}},
@@ -44,6 +45,7 @@ const std::map<std::string, std::vector<std::string>> kPictures = {
     {"fig6_formation", {"fig6_formation", "fig7_costs"}},
     {"fig8_strategies", {"fig8_strategies"}},
     {"fig9_completion", {"fig9_completion"}},
+    {"regime_sweep", {"regime_map"}},
 };
 
 bool matplotlib() {

@@ -116,12 +116,13 @@ TEST(ExperimentSpec, ShellCommandQuotesWhatTheShellWouldInterpret) {
 }
 
 TEST(ExperimentSpec, UnknownKeyNamesTheFileTheLineAndTheKey) {
-  EXPECT_EQ(error_of("description: d\nepisodes: 2\nsedes: 3\nruns: [{name: a}]\n"),
-            "experiment error: experiments/study.yaml:3: sedes: unknown key (allowed: config, "
-            "description, episodes, eval_episodes, eval_every, figures, quick, runs, seeds, set)");
+  EXPECT_EQ(
+      error_of("description: d\nepisodes: 2\nsedes: 3\nruns: [{name: a}]\n"),
+      "experiment error: experiments/study.yaml:3: sedes: unknown key (allowed: config, "
+      "description, episodes, eval_episodes, eval_every, figures, grid, quick, runs, seeds, set)");
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nruns:\n  - name: a\n    algorithm: bo\n"),
             "experiment error: experiments/study.yaml:5: runs[0].algorithm: unknown key "
-            "(allowed: algo, name, set)");
+            "(allowed: algo, name, policy, set)");
 }
 
 TEST(ExperimentSpec, BadValuesNameTheKey) {
@@ -141,6 +142,39 @@ TEST(ExperimentSpec, BadValuesNameTheKey) {
             "digits, '_', '.' or '-'");
 }
 
+TEST(ExperimentSpec, GridCrossesEveryRunWithEveryCombination) {
+  const ExperimentSpec s = parse(
+      "description: d\nepisodes: 2\n"
+      "grid:\n  formation.strategy: [eda_nf, non_coop]\n  bs.position: [[1000, 1000], [1500, "
+      "1500]]\n"
+      "runs: [{name: hover, set: [gus.count=4]}, {name: bo, algo: bo}]\n");
+  // 2 runs x 2 strategies x 2 positions, the first grid key varying slowest within a run.
+  std::vector<std::string> names;
+  for (const auto& v : s.variants) names.push_back(v.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"hover-eda_nf-1000_1000", "hover-eda_nf-1500_1500",
+                                             "hover-non_coop-1000_1000", "hover-non_coop-1500_1500",
+                                             "bo-eda_nf-1000_1000", "bo-eda_nf-1500_1500",
+                                             "bo-non_coop-1000_1000", "bo-non_coop-1500_1500"}));
+  EXPECT_EQ(s.variants[3].sets,
+            (std::vector<std::string>{"gus.count=4", "formation.strategy=non_coop",
+                                      "bs.position=[1500, 1500]"}));
+  EXPECT_EQ(s.variants[4].algo, "bo");
+  EXPECT_EQ(parse("description: d\nepisodes: 1\nruns: [{name: n, policy: nearest_gu}]\n")
+                .variants[0]
+                .policy,
+            "nearest_gu");
+  EXPECT_NE(error_of("description: d\nepisodes: 1\nruns: [{name: n, policy: tsp}]\n")
+                .find("runs[0].policy: unknown policy 'tsp' (allowed: "),
+            std::string::npos);
+  EXPECT_EQ(error_of("description: d\nepisodes: 2\ngrid:\n  seed: []\nruns: [{name: a}]\n"),
+            "experiment error: experiments/study.yaml:4: grid.seed: must be a non-empty list of "
+            "values");
+  EXPECT_EQ(error_of("description: d\nepisodes: 2\ngrid:\n  gus.data_bits: [1e6, 1e6]\n"
+                     "runs: [{name: a}]\n"),
+            "experiment error: experiments/study.yaml:4: grid: two combinations give the variant "
+            "name 'a-1e6'");
+}
+
 TEST(ExperimentSpec, FiguresAreNamesOfTheFigureRegistry) {
   EXPECT_EQ(parse("description: d\nepisodes: 2\nfigures: [fig5_convergence, fig7_costs]\n"
                   "runs: [{name: a}]\n")
@@ -149,7 +183,7 @@ TEST(ExperimentSpec, FiguresAreNamesOfTheFigureRegistry) {
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nfigures: [fig5]\nruns: [{name: a}]\n"),
             "experiment error: experiments/study.yaml:3: figures[0]: unknown figure 'fig5' "
             "(allowed: fig3_trajectories, fig4_sensed, fig5_convergence, fig6_formation, "
-            "fig7_costs, fig8_strategies, fig9_completion)");
+            "fig7_costs, fig8_strategies, fig9_completion, regime_map)");
 }
 
 }  // namespace
