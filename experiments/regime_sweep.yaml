@@ -1,8 +1,8 @@
 # When network formation pays, and why (docs/results.md, "When network formation pays"): every
 # formation strategy on fixed trajectories (the nearest_gu tour from random starts, so that the
 # formation alone differs between strategies), crossed with the regimes the relay bound points to:
-# the BS's distance from the service area (on its corner, 700 m and 2.1 km beyond it), the GUs'
-# workload (5 and 20 Mbit per GU), and N against K (3 and 6 UAVs on K = 3 sub-channels).
+# the BS's distance from the service area (on its corner, 2.1 km and 7.1 km beyond it), the GUs'
+# workload (5, 20 and 80 Mbit per GU), and N against K (3 and 6 UAVs on K = 3 sub-channels).
 # Episodes of 400 slots so that most regimes complete; one episode per run (nothing learns).
 description: "When formation pays: strategies x BS distance x workload x N, on fixed nearest-GU tours"
 config: ../configs/paper.yaml
@@ -11,8 +11,8 @@ episodes: 1
 seeds: 5
 figures: [regime_map]
 grid:
-  bs.position: [[1000, 1000], [1500, 1500], [2500, 2500]]
-  gus.data_bits: [5e6, 20e6]
+  bs.position: [[1000, 1000], [2500, 2500], [6000, 6000]]
+  gus.data_bits: [5e6, 20e6, 80e6]
   uavs.count: [3, 6]
   formation.strategy: [eda_nf, non_coop, buffer, dynamic_nf]
 quick:
