@@ -85,7 +85,8 @@ episode:
   slots: 200
 
 # Network formation (docs/model.md): strategy eda_nf | non_coop | buffer | dynamic_nf;
-# b_o in s, d_k in m, r_min in bit/s, lambda unitless, buffer threshold in bit, margin unitless.
+# b_o in s, d_k in m, r_min in bit/s, lambda unitless, buffer threshold in bit, margin unitless;
+# hold: what eda_nf keeps between re-formings, links (hops and sub-channels) | hops.
 formation:
   strategy: eda_nf
   b_o: 5
@@ -94,6 +95,7 @@ formation:
   lambda: 1.0
   buffer_threshold_bits: 20e6
   dynamic_margin: 0.1
+  hold: links
 
 # Scripted routes: list i holds UAV i's [x, y] points in m; a UAV without a list hovers.
 policy:

@@ -8,9 +8,12 @@
 // is broken (d_ij >= d_k), the formation has never been formed (version 0, or formed for another
 // fleet size), or (choice) it no longer fits the fleet: a dead UAV would relay, or a dead UAV
 // still has a U2U hop or sub-channels, or it fails Formation::check(K). Otherwise the formation in
-// force is kept as it is, channels included. Dead UAVs (choice) are in neither group and go to the
-// BS. Config keys: `formation.b_o` [s], `formation.d_k` [m], `formation.r_min` [bit/s],
-// `formation.lambda`.
+// force is kept as it is, channels included (`formation.hold: links`); with `formation.hold: hops`
+// only its hops are kept and the sub-channels are assigned afresh every slot, so that a UAV left
+// without a sub-channel (N > K, or no data when the formation was made) is not starved until the
+// next re-forming. Dead UAVs (choice) are in neither group and go to the BS. Config keys:
+// `formation.b_o` [s], `formation.d_k` [m], `formation.r_min` [bit/s], `formation.lambda`,
+// `formation.hold`.
 #pragma once
 
 #include "common/formation/strategy.h"

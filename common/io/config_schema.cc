@@ -255,6 +255,10 @@ std::vector<SchemaEntry> build_schema() {
               "buffer threshold D_thr of `buffer`"),
       number("formation.dynamic_margin", SKYWEAVE_FIELD(scenario.formation.dynamic_margin), "0.1",
              "", non_negative, "cost margin of `dynamic_nf`"),
+      choice("formation.hold", SKYWEAVE_FIELD(scenario.formation.hold), "links",
+             names({"links", "hops"}),
+             "what eda_nf keeps between re-formings: links = hops and sub-channels, hops = the "
+             "sub-channels reassigned every slot"),
       {"policy.waypoints", "list of lists of [x, y]", "[]", "m",
        "a list of at most uavs.count lists of [x, y] points inside the area",
        "scripted route of each UAV (UAV i follows list i-1; a UAV without a list hovers)",

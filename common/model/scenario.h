@@ -95,6 +95,9 @@ struct FormationParams {
   double lambda = 1.0;                              // weight of the buffer in the cost of eq. (13)
   std::int64_t buffer_threshold_bits = 20'000'000;  // D_thr of `buffer`
   double dynamic_margin = 0.1;                      // margin of `dynamic_nf`
+  // What EDA-NF keeps between re-formings: "links" (hops and sub-channels) or "hops" (the
+  // sub-channels reassigned every slot over the kept hops).
+  std::string hold = "links";
 };
 
 struct Scenario {

@@ -60,6 +60,29 @@ TEST(EdaNf, KeepsFormationWhenNobodyExceedsThreshold) {
   EXPECT_NEAR(d.scores.balance[2], 0.20419, 1e-5);
 }
 
+TEST(EdaNf, HoldHopsReassignsTheSubChannelsOfAKeptFormation) {
+  // K = 1. Formed while UAV 1 (600, 600) had 1 Mbit and UAV 2 (-800, 900) none: both to the BS
+  // (b_1 = 1e6 / 6.46247e6 = 0.15474, b_2 = -0.15474: G1 empty), UAV 1 takes the one channel
+  // (UAVs with data first), UAV 2 gets none. Next slot UAV 1 is empty and UAV 2 has 1 Mbit:
+  // b_2 = 1e6 / 3.28099e6 = 0.30479, b_1 = -0.30479, both within b_o = 5 and no U2U link: kept.
+  Scenario s = scene(2, 1);
+  const std::vector<UavStatus> first{uav(1, {600, 600}, 1'000'000), uav(2, {-800, 900}, 0)};
+  const std::vector<UavStatus> next{uav(1, {600, 600}, 0), uav(2, {-800, 900}, 1'000'000)};
+  const Formation formed = EdaNf().decide(s, first, Formation(2)).formation;
+  ASSERT_EQ(channels_of(formed), (std::vector<ChannelMask>{chans({1}), 0}));
+  // links: kept as it is, so UAV 2 waits without a channel until the next re-forming.
+  const FormationDecision kept = EdaNf().decide(s, next, formed);
+  EXPECT_FALSE(kept.changed);
+  EXPECT_EQ(channels_of(kept.formation), (std::vector<ChannelMask>{chans({1}), 0}));
+  // hops: the hops kept (both to the BS), the channel goes to UAV 2, the one with data.
+  s.formation.hold = "hops";
+  const FormationDecision hops = EdaNf().decide(s, next, formed);
+  EXPECT_EQ(hops_of(hops.formation), (std::vector<int>{0, 0}));
+  EXPECT_EQ(channels_of(hops.formation), (std::vector<ChannelMask>{0, chans({1})}));
+  EXPECT_TRUE(hops.changed);
+  EXPECT_EQ(hops.formation.version, formed.version + 1);
+}
+
 TEST(EdaNf, BrokenLinkForcesReforming) {
   const Scenario s = scene(3, 3);
   const EdaNf eda;

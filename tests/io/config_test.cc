@@ -554,6 +554,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "formation.lambda",
                                          "formation.buffer_threshold_bits",
                                          "formation.dynamic_margin",
+                                         "formation.hold",
                                          "policy.waypoints",
                                          "clock.mode",
                                          "clock.slot_ms",
