@@ -64,6 +64,7 @@ struct LearnConfig {
   std::int64_t warmup = 0;  // transitions before the first update; 0 = one batch
   double noise_sigma = 0.1;
   double epsilon = 0.1;
+  double actor_reg = 0.0;     // actor pre-activation penalty weight; 0 = none (paper: silent)
   int sync_every = 10;        // slots between policy broadcasts
   int checkpoint_every = 10;  // training episodes between checkpoints; 0 = none
   int eval_every = 0;         // training episodes between evaluations; 0 = none

@@ -79,6 +79,8 @@ std::vector<SchemaEntry> learn_schema() {
              "Gaussian action noise sigma while training"),
       number("learn.epsilon", SKYWEAVE_FIELD(learn.epsilon), "0.1", "", unit,
              "probability of a uniform random action while training"),
+      number("learn.actor_reg", SKYWEAVE_FIELD(learn.actor_reg), "0", "", non_negative,
+             "weight c of the actor loss term c mean z^2 on its pre-tanh outputs; 0 = none"),
       integer("learn.sync_every", SKYWEAVE_FIELD(learn.sync_every), "10", "slots",
               Range::closed(1, 1e6), "slots between the BS's policy broadcasts"),
       integer("learn.checkpoint_every", SKYWEAVE_FIELD(learn.checkpoint_every), "10", "episodes",

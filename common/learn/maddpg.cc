@@ -141,9 +141,9 @@ void Maddpg::run_task(const ReplayBatch& batch, int task, Worker& w) {
     w.policy_input_update = updates_;
   }
   const int row = no + i * ad;
-  actor_loss_[i] =
-      actor_gradient(agent.actor, agent.critic, batch.obs.middleRows(i * od, od), w.policy_input,
-                     row, w.actor_ws, w.critic_ws, w.scratch, w.actor_grad.data());
+  actor_loss_[i] = actor_gradient(agent.actor, agent.critic, batch.obs.middleRows(i * od, od),
+                                  w.policy_input, row, w.actor_ws, w.critic_ws, w.scratch,
+                                  w.actor_grad.data(), static_cast<float>(config_.actor_reg));
   agent.actor_opt.step(agent.actor.params(), w.actor_grad.data());
   // The next actor step on this worker sees agent i's replayed action again, as in MADDPG.
   w.policy_input.middleRows(row, ad) = batch.act.middleRows(i * ad, ad);

@@ -5,7 +5,7 @@
 //
 // Config keys (learn.*; defaults docs/model.md): actor_lr 1e-3, critic_lr 1e-4, gamma 0.95,
 // tau 0.01, batch 256, actor_hidden / critic_hidden {64, 64}, replay_capacity 1e6,
-// warmup (0 = batch), noise_sigma 0.1, epsilon 0.1.
+// warmup (0 = batch), noise_sigma 0.1, epsilon 0.1, actor_reg 0.
 //
 // Efficiency (the update is the BS's hot loop): the target actions a'_j = pi'_j(o'_j) are computed
 // once per update and shared by all N critics' TD targets; the joint critic inputs are built once
@@ -48,6 +48,8 @@ struct MaddpgConfig {
   std::size_t warmup = 0;  // transitions before the first update; 0 means `batch`
   double noise_sigma = 0.1;
   double epsilon = 0.1;
+  // Weight c of the actor's pre-activation penalty c mean z^2 (maddpg_grad.h); 0 = none.
+  double actor_reg = 0.0;
   // Worker threads of update(), the caller included (learn.threads); 1 = the calling thread only.
   // More threads than 3 x agents (the tasks of one update) have nothing to do.
   int threads = 1;

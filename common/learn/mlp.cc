@@ -101,7 +101,7 @@ const typename MlpT<T>::Matrix& MlpT<T>::forward(const ConstInput& x, Workspace&
 
 template <typename T>
 void MlpT<T>::backward(const ConstInput& x, const ConstInput& dy, Workspace& ws, T* grad,
-                       InputRows rows) const {
+                       InputRows rows, const Matrix* output_delta) const {
   const Eigen::Index batch = x.cols();
   const int last = num_layers() - 1;
   for (auto& d : ws.delta) {
@@ -112,6 +112,7 @@ void MlpT<T>::backward(const ConstInput& x, const ConstInput& dy, Workspace& ws,
   } else {
     ws.delta[last] = dy;
   }
+  if (output_delta != nullptr) ws.delta[last] += *output_delta;
   for (int l = last; l >= 0; --l) {
     const Matrix& delta = ws.delta[l];
     if (grad != nullptr) {

@@ -62,9 +62,10 @@ class MlpT {
   // After forward(x, ws) with the same x: backpropagates dL/dy (out_dim x B).
   // grad != nullptr: writes dL/dtheta there (num_params(), overwritten, same layout as params).
   // rows.count > 0: writes those rows of dL/dx into ws.input_grad (rows.count x B).
-  // ws.delta is clobbered.
-  void backward(const ConstInput& x, const ConstInput& dy, Workspace& ws, T* grad,
-                InputRows rows) const;
+  // output_delta != nullptr: added to dL/d(pre-activation of the output layer), for a loss term
+  // on the pre-activation itself (out_dim x B). ws.delta is clobbered.
+  void backward(const ConstInput& x, const ConstInput& dy, Workspace& ws, T* grad, InputRows rows,
+                const Matrix* output_delta = nullptr) const;
 
   int num_layers() const { return static_cast<int>(sizes_.size()) - 1; }
   int input_dim() const { return sizes_.front(); }

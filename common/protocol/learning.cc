@@ -28,6 +28,7 @@ learn::MaddpgConfig maddpg_config(const Config& c) {
   m.warmup = static_cast<std::size_t>(c.learn.warmup);
   m.noise_sigma = c.learn.noise_sigma;
   m.epsilon = c.learn.epsilon;
+  m.actor_reg = c.learn.actor_reg;
   m.threads = c.learn.threads;
   return m;
 }

@@ -575,6 +575,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "learn.warmup",
                                          "learn.noise_sigma",
                                          "learn.epsilon",
+                                         "learn.actor_reg",
                                          "learn.sync_every",
                                          "learn.checkpoint_every",
                                          "learn.eval_every",

@@ -96,5 +96,67 @@ TEST(MaddpgGrad, ActorThroughCriticGradientMatchesFiniteDifferences) {
   }
 }
 
+// Hand-worked: one agent, o = 0.5, an actor with no hidden layer, a = tanh(z), z = 2 o + 0 = 1,
+// and a linear critic Q = 0.3 o + 1.0 a. With c = 0.1 and B = act_dim = 1:
+//   L = -Q + c z^2 = -(0.15 + tanh 1) + 0.1 = -0.811594,
+//   dL/dz = -(1 - tanh^2 1) + 2 c z = -0.419974 + 0.2 = -0.219974,
+//   dL/dw = dL/dz o = -0.109987, dL/db = dL/dz = -0.219974 (without the penalty: -0.209987 and
+//   -0.419974).
+TEST(MaddpgGrad, ActorPreActivationPenaltyByHand) {
+  MlpD actor({1, 1}, Output::kTanh);
+  actor.params() << 2.0, 0.0;  // W, b
+  MlpD critic({2, 1}, Output::kLinear);
+  critic.params() << 0.3, 1.0, 0.0;  // W = (0.3 for o, 1.0 for a), b
+  const Eigen::MatrixXd obs = Eigen::MatrixXd::Constant(1, 1, 0.5);
+  auto actor_ws = actor.make_workspace(1);
+  auto critic_ws = critic.make_workspace(1);
+  GradScratch<double> scratch;
+  Eigen::VectorXd grad(actor.num_params());
+  const double t = 0.7615941559557649;  // tanh 1
+  for (const double c : {0.0, 0.1}) {
+    Eigen::MatrixXd input(2, 1);
+    input << 0.5, 0.0;
+    const double loss =
+        actor_gradient(actor, critic, obs, input, 1, actor_ws, critic_ws, scratch, grad.data(), c);
+    const double dz = -(1.0 - t * t) + 2.0 * c * 1.0;
+    EXPECT_NEAR(loss, -(0.15 + t) + c, 1e-12) << c;
+    EXPECT_NEAR(grad(0), dz * 0.5, 1e-12) << c;
+    EXPECT_NEAR(grad(1), dz, 1e-12) << c;
+  }
+  EXPECT_NEAR(grad(0), -0.109987, 1e-6);
+  EXPECT_NEAR(grad(1), -0.219974, 1e-6);
+}
+
+TEST(MaddpgGrad, ActorGradientWithPenaltyMatchesFiniteDifferences) {
+  constexpr double kReg = 0.05;
+  Rng rng(21);
+  MlpD actor = random_net(rng, {kObs, 7, 7, kAct}, Output::kTanh);
+  actor.params() *= 3.0;  // outputs near saturation, where the penalty matters
+  const MlpD critic = random_net(rng, {kCriticIn, 8, 8, 1}, Output::kLinear);
+  const Eigen::MatrixXd replayed = random_matrix(rng, kCriticIn, kBatch);
+  const Eigen::MatrixXd obs_i = replayed.middleRows(0, kObs);
+  const int row = kAgents * kObs;
+  Eigen::MatrixXd input = replayed;
+  auto actor_ws = actor.make_workspace(kBatch);
+  auto critic_ws = critic.make_workspace(kBatch);
+  GradScratch<double> scratch;
+  Eigen::VectorXd grad(actor.num_params());
+  const double loss = actor_gradient(actor, critic, obs_i, input, row, actor_ws, critic_ws, scratch,
+                                     grad.data(), kReg);
+  auto objective = [&] {
+    MlpD::Workspace aws = actor.make_workspace(kBatch), cws = critic.make_workspace(kBatch);
+    Eigen::MatrixXd x = replayed;
+    x.middleRows(row, kAct) = actor.forward(obs_i, aws);
+    // z from the same weights with a linear output.
+    MlpD linear(actor.sizes(), Output::kLinear);
+    linear.params() = actor.params();
+    MlpD::Workspace lws = linear.make_workspace(kBatch);
+    const Eigen::MatrixXd z = linear.forward(obs_i, lws);
+    return -critic.forward(x, cws).mean() + kReg * z.squaredNorm() / (kBatch * kAct);
+  };
+  EXPECT_NEAR(loss, objective(), 1e-9);
+  EXPECT_LT(relative_error(grad, numeric_gradient(actor.params(), objective)), 1e-6);
+}
+
 }  // namespace
 }  // namespace skyweave::learn
