@@ -65,19 +65,23 @@ def by(rows, key):
     return out
 
 
-def band(ax, rows, x, label, colour, scale=1.0):
+def band(ax, rows, x, label, colour, scale=1.0, floor=None):
+    """The mean and its interval; with floor, a lower bound below floor * mean is drawn at it (a
+    t interval of a variance can reach below 0, which a log axis cannot show)."""
     xs = [number(r, x) for r in rows]
     mean = [number(r, "mean") * scale for r in rows]
     low = [number(r, "low") * scale for r in rows]
+    if floor is not None:
+        low = [max(lo, floor * m) for lo, m in zip(low, mean)]
     high = [number(r, "high") * scale for r in rows]
     ax.plot(xs, mean, color=colour, label=f"{label} (n={rows[0]['n']})" if rows else label)
     ax.fill_between(xs, low, high, color=colour, alpha=0.2, linewidth=0)
 
 
-def bands(ax, rows, x, scale=1.0, only=None):
+def bands(ax, rows, x, scale=1.0, only=None, floor=None):
     for k, (variant, group) in enumerate(by(rows, "variant").items()):
         if only is None or variant in only:
-            band(ax, group, x, variant, COLOURS[k % len(COLOURS)], scale)
+            band(ax, group, x, variant, COLOURS[k % len(COLOURS)], scale, floor)
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
 
@@ -177,10 +181,11 @@ def fig5_convergence(root):
     axes[0].set_title("(a) evaluation reward", fontsize=9)
     axes[0].set_xlabel("training episodes")
     axes[0].set_ylabel("reward (sum over UAVs)")
-    bands(axes[1], variance, "episode")
-    axes[1].set_title("(b) variance of the training reward, sliding window", fontsize=9)
+    bands(axes[1], variance, "episode", floor=0.01)
+    axes[1].set_title("(b) variance of the training reward, sliding window\n"
+                      "(band floored at 1 % of the mean on the log axis)", fontsize=9)
     axes[1].set_xlabel("training episode")
-    axes[1].set_yscale("symlog")
+    axes[1].set_yscale("log")
     save(fig, root, "fig5_convergence")
 
 
