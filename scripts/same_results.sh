@@ -7,8 +7,8 @@
 #
 # The set: a 3-episode sim of bo_maddpg, joint and layered (each with an evaluation after every
 # episode); sims of every formation strategy under a random scripted policy; swarms of N = 1, 3 and
-# 8 UAV processes training bo_maddpg. Compared: episodes.csv, slots.csv, eval.csv, decisions.csv and
-# checkpoints/checkpoint.bin, whichever a run writes. Exit 0 when every file is equal, 1 otherwise.
+# 8 UAV processes training bo_maddpg. Compared: episodes.csv, slots.csv, eval.csv, eval_slots.csv, decisions.csv and
+# checkpoints/checkpoint.bin, whichever the reference writes. Exit 0 when every file is equal, 1 otherwise.
 # Both builds must be made for the same CPU (release builds use -march=native).
 set -euo pipefail
 ref=${1:?usage: scripts/same_results.sh REV|BIN_DIR}
@@ -48,7 +48,9 @@ runs=(
   "swarm-8|swarm --algo bo_maddpg --uavs 8 --episodes 2 --eval-every 1 --set episode.slots=50 --seed 5"
   "swarm-3-joint|swarm --algo joint --uavs 3 --episodes 2 --eval-every 1 --set episode.slots=50 --seed 5"
 )
-files=(episodes.csv slots.csv eval.csv decisions.csv checkpoints/checkpoint.bin)
+# A file the reference wrote must be written equal; one only the new build writes (a new output)
+# is not compared.
+files=(episodes.csv slots.csv eval.csv eval_slots.csv decisions.csv checkpoints/checkpoint.bin)
 
 status=0
 for entry in "${runs[@]}"; do
@@ -66,7 +68,7 @@ for entry in "${runs[@]}"; do
   compared=0
   for f in "${files[@]}"; do
     a=$work/ref/$name/$f b=$work/new/$name/$f
-    if [[ -f $a || -f $b ]]; then
+    if [[ -f $a ]]; then
       if ! cmp -s "$a" "$b"; then
         echo "FAIL $name: $f differs" >&2
         status=1
