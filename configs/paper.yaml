@@ -86,7 +86,8 @@ episode:
 
 # Network formation (docs/model.md): strategy eda_nf | non_coop | buffer | dynamic_nf;
 # b_o in s, d_k in m, r_min in bit/s, lambda unitless, buffer threshold in bit, margin unitless;
-# hold: what eda_nf keeps between re-formings, links (hops and sub-channels) | hops.
+# hold: what eda_nf keeps between re-formings, links (hops and sub-channels) | hops; relay: whom
+# eda_nf and dynamic_nf may relay through, any | closer (nearer the BS than the sender).
 formation:
   strategy: eda_nf
   b_o: 5
@@ -96,6 +97,7 @@ formation:
   buffer_threshold_bits: 20e6
   dynamic_margin: 0.1
   hold: links
+  relay: any
 
 # Scripted routes: list i holds UAV i's [x, y] points in m; a UAV without a list hovers.
 policy:

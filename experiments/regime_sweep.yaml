@@ -4,7 +4,8 @@
 # the BS's distance from the service area (on its corner, 2.1 km and 7.1 km beyond it), the GUs'
 # workload (5, 20 and 80 Mbit per GU), N against K (3 and 6 UAVs on K = 3 sub-channels), and
 # what EDA-NF keeps between re-formings (formation.hold: links or hops; the other strategies
-# re-form every slot and ignore it).
+# re-form every slot and ignore it), and whom EDA-NF and dynamic-NF may relay through
+# (formation.relay: any, or only a UAV nearer the BS; buffer always requires that).
 # Episodes of 400 slots so that most regimes complete; one episode per run (nothing learns).
 description: "When formation pays: strategies x BS distance x workload x N, on fixed nearest-GU tours"
 config: ../configs/paper.yaml
@@ -17,6 +18,7 @@ grid:
   gus.data_bits: [5e6, 20e6, 80e6]
   uavs.count: [3, 6]
   formation.hold: [links, hops]
+  formation.relay: [any, closer]
   formation.strategy: [eda_nf, non_coop, buffer, dynamic_nf]
 quick:
   seeds: 2

@@ -27,6 +27,11 @@ FormationDecision keep_formation(const Scenario& s, const Formation& current,
   return FormationDecision{current, std::move(scores), false};
 }
 
+bool relay_allowed(const Scenario& s, const NodePositions& nodes, int sender, int relay) {
+  if (s.formation.relay != "closer") return true;
+  return nodes.distance_sq(relay, kBaseStation) < nodes.distance_sq(sender, kBaseStation);
+}
+
 bool can_relay(const std::vector<UavStatus>& status, const Formation& hops, int sender, int relay) {
   return relay != sender && status[relay - 1].alive && !hops.would_cycle(sender, relay);
 }

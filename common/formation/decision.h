@@ -7,6 +7,7 @@
 #include "common/formation/status.h"
 #include "common/formation/strategy.h"
 #include "common/model/formation.h"
+#include "common/model/radio.h"
 #include "common/model/scenario.h"
 
 namespace skyweave {
@@ -25,5 +26,10 @@ FormationDecision keep_formation(const Scenario& s, const Formation& current,
 // Whether UAV `sender` may send to UAV `relay` under `hops`: a different, alive UAV, and the link
 // would not close a relay cycle.
 bool can_relay(const std::vector<UavStatus>& status, const Formation& hops, int sender, int relay);
+
+// `formation.relay`: whether the rule lets `sender` relay through `relay` at all: always under
+// "any"; under "closer" only when `relay` is strictly nearer the BS, so that relayed data moves
+// towards the BS and two co-located UAVs never relay through each other.
+bool relay_allowed(const Scenario& s, const NodePositions& nodes, int sender, int relay);
 
 }  // namespace skyweave

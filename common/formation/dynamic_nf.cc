@@ -21,7 +21,7 @@ FormationDecision DynamicNf::decide(const Scenario& s, const std::vector<UavStat
     int best = kBaseStation;
     for (int j = 1; j <= n; ++j) {
       if (j == i || nodes.distance(i, j) >= s.formation.d_k) continue;
-      if (!can_relay(status, hops, i, j)) continue;
+      if (!can_relay(status, hops, i, j) || !relay_allowed(s, nodes, i, j)) continue;
       if (best == kBaseStation || c[j - 1] < c[best - 1]) best = j;  // ties keep the lower id
     }
     if (best != kBaseStation && c[i - 1] > c[best - 1] * (1.0 + s.formation.dynamic_margin)) {

@@ -71,7 +71,7 @@ FormationDecision EdaNf::decide(const Scenario& s, const std::vector<UavStatus>&
       if (!in_g2[j] || nodes.distance(i, j) >= s.formation.d_k) continue;
       if (single_channel_rate_bps(s, rc, nodes, i, j) < s.formation.r_min) continue;
       // j is in G2, so its hop is the BS and i -> j cannot close a cycle; checked all the same.
-      if (!can_relay(status, hops, i, j)) continue;
+      if (!can_relay(status, hops, i, j) || !relay_allowed(s, nodes, i, j)) continue;
       hops.link(i).next_hop = j;
       in_g2[j] = false;
       break;

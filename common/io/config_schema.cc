@@ -259,6 +259,10 @@ std::vector<SchemaEntry> build_schema() {
              names({"links", "hops"}),
              "what eda_nf keeps between re-formings: links = hops and sub-channels, hops = the "
              "sub-channels reassigned every slot"),
+      choice("formation.relay", SKYWEAVE_FIELD(scenario.formation.relay), "any",
+             names({"any", "closer"}),
+             "whom eda_nf and dynamic_nf may relay through: any UAV, or only one nearer the BS "
+             "than the sender"),
       {"policy.waypoints", "list of lists of [x, y]", "[]", "m",
        "a list of at most uavs.count lists of [x, y] points inside the area",
        "scripted route of each UAV (UAV i follows list i-1; a UAV without a list hovers)",

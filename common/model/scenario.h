@@ -98,6 +98,9 @@ struct FormationParams {
   // What EDA-NF keeps between re-formings: "links" (hops and sub-channels) or "hops" (the
   // sub-channels reassigned every slot over the kept hops).
   std::string hold = "links";
+  // Which UAVs eda_nf and dynamic_nf may relay through: "any" (Algorithm 1 as written) or
+  // "closer" (only a UAV nearer the BS than the sender, as `buffer` always requires).
+  std::string relay = "any";
 };
 
 struct Scenario {

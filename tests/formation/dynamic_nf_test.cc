@@ -27,6 +27,17 @@ TEST(DynamicNf, CostGradientBuildsAMultiHopChain) {
   EXPECT_EQ(d.formation.check(3), std::nullopt);
 }
 
+TEST(DynamicNf, RelayCloserStopsThePingPongOfCoLocatedUavs) {
+  // Two UAVs at one point, UAV 1 with 10 Mbit (c_1 = 500 + 1e7), UAV 2 empty (c_2 = 500):
+  // c_1 > 1.1 c_2 and d_12 = 0 < d_k, so `any` relays 1 -> 2 (and next slot, the data at 2, back).
+  // Under `closer` UAV 2 is not nearer the BS than UAV 1: both to the BS.
+  Scenario s = scene(2, 3);
+  const std::vector<UavStatus> st{uav(1, {0, 0}, 10'000'000), uav(2, {0, 0}, 0)};
+  EXPECT_EQ(hops_of(DynamicNf().decide(s, st, Formation(2)).formation), (std::vector<int>{2, 0}));
+  s.formation.relay = "closer";
+  EXPECT_EQ(hops_of(DynamicNf().decide(s, st, Formation(2)).formation), (std::vector<int>{0, 0}));
+}
+
 TEST(DynamicNf, MarginKeepsNearlyEqualCostsOnTheBs) {
   // c_1 = 1.05e6, c_2 = 1e6: 1.05e6 < 1e6 * 1.1 = 1.1e6, so no link.
   const Scenario s = scene(2, 3);

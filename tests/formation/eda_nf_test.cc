@@ -83,6 +83,23 @@ TEST(EdaNf, HoldHopsReassignsTheSubChannelsOfAKeptFormation) {
   EXPECT_EQ(hops.formation.version, formed.version + 1);
 }
 
+TEST(EdaNf, RelayCloserKeepsCoLocatedUavsFromRelayingThroughEachOther) {
+  // heavy_far_scene with UAV 1 moved onto UAV 3 at (300, 300): b_3 = 8.17 - 0.30 / 2 > 5 still
+  // puts 3 in G1, and the lightest of G2 is UAV 1 (c_1 = 500). Under `any`, 3 -> 1 over d = 0 (the
+  // near field: 24.76 Mbit/s >= r_min). Under `closer`, 1 is not nearer the BS than 3 (the same
+  // distance) and UAV 2 is 1253 m away (>= d_k): 3 goes to the BS.
+  Scenario s = scene(3, 3);
+  auto st = heavy_far_scene();
+  st[0].position = {300, 300};
+  EXPECT_EQ(hops_of(EdaNf().decide(s, st, Formation(3)).formation), (std::vector<int>{0, 0, 1}));
+  s.formation.relay = "closer";
+  EXPECT_EQ(hops_of(EdaNf().decide(s, st, Formation(3)).formation), (std::vector<int>{0, 0, 0}));
+  // The scene as it was (UAV 1 at (600, 600), 570.6 m from the BS against UAV 3's 992.8 m):
+  // 1 is nearer, so `closer` keeps Algorithm 1's 3 -> 1.
+  EXPECT_EQ(hops_of(EdaNf().decide(s, heavy_far_scene(), Formation(3)).formation),
+            (std::vector<int>{0, 0, 1}));
+}
+
 TEST(EdaNf, BrokenLinkForcesReforming) {
   const Scenario s = scene(3, 3);
   const EdaNf eda;

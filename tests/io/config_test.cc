@@ -555,6 +555,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "formation.buffer_threshold_bits",
                                          "formation.dynamic_margin",
                                          "formation.hold",
+                                         "formation.relay",
                                          "policy.waypoints",
                                          "clock.mode",
                                          "clock.slot_ms",
