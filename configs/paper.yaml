@@ -74,11 +74,13 @@ safety:
   d_min_m: 20
   penalty: 1.0
 
-# Reward weights of the energy, delivered and sensed terms (unitless).
+# Reward weights of the energy, delivered and sensed terms (unitless); transmission: what the
+# delivered term counts, hop (bits sent to the BS or the next-hop UAV, the paper) | bs.
 reward:
   g1: 0.1
   g2: 1.0
   g3: 1.0
+  transmission: hop
 
 # Episode length T in slots.
 episode:

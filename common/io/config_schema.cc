@@ -237,6 +237,10 @@ std::vector<SchemaEntry> build_schema() {
              "weight of the delivered-data term R_d"),
       number("reward.g3", SKYWEAVE_FIELD(scenario.reward.g3), "1", "", any,
              "weight of the sensed-data term R_s"),
+      choice("reward.transmission", SKYWEAVE_FIELD(scenario.reward.transmission), "hop",
+             names({"hop", "bs"}),
+             "what R_d counts: hop = bits sent to the BS or the next-hop UAV (the paper), bs = "
+             "bits sent to the BS only"),
       integer("episode.slots", SKYWEAVE_FIELD(scenario.episode_slots), "200", "slots",
               Range::closed(1, 1e6), "episode length T"),
       choice("formation.strategy", SKYWEAVE_FIELD(scenario.formation.strategy), "eda_nf",

@@ -18,9 +18,11 @@ void reward(const Scenario& s, WorldState& w) {
       if (j != i && d.x * d.x + d.y * d.y < d_min_sq) ++close;
     }
     UavSlotOutcome& out = w.last[i];
+    const bool counted = s.reward.transmission != "bs" ||
+                         w.formation.next_hop(static_cast<int>(i) + 1) == kBaseStation;
     out.safety_violations = close;
     out.reward = s.reward.g1 * (-out.energy_j / energy_scale) +
-                 s.reward.g2 * (static_cast<double>(out.sent_bits) / kMbit) +
+                 s.reward.g2 * (counted ? static_cast<double>(out.sent_bits) / kMbit : 0.0) +
                  s.reward.g3 * (static_cast<double>(out.sensed_bits) / kMbit) -
                  s.safety.penalty * close;
   }

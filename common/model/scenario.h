@@ -85,6 +85,9 @@ struct RewardWeights {
   double g1 = 0.1;  // energy
   double g2 = 1.0;  // delivered
   double g3 = 1.0;  // sensed
+  // What R_d counts: "hop" (the paper: bits sent to the BS or to the next-hop UAV) or "bs" (only
+  // bits sent straight to the BS, so that moving data between UAVs earns nothing by itself).
+  std::string transmission = "hop";
 };
 
 struct FormationParams {

@@ -546,6 +546,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "reward.g1",
                                          "reward.g2",
                                          "reward.g3",
+                                         "reward.transmission",
                                          "episode.slots",
                                          "formation.strategy",
                                          "formation.b_o",

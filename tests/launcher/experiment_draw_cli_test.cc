@@ -36,6 +36,8 @@ const std::map<std::string, std::vector<std::string>> kTables = {
      {"fig6_paths.csv", "fig6_metrics.csv", "fig7_costs.csv", "fig7_metrics.csv"}},
     {"fig8_strategies",
      {"fig8_reward.csv", "fig8_max_buffer.csv", "fig8_metrics.csv", "claims.csv"}},
+    {"fig8_bs_reward",
+     {"fig8_reward.csv", "fig8_max_buffer.csv", "fig8_metrics.csv", "claims.csv"}},
     {"fig9_completion", {"fig9_completion.csv", "fig9_remaining.csv", "claims.csv"}},
     {"regime_sweep", {"regime_completion.csv", "regime_eda_vs_non_coop.csv"}},
 };
@@ -44,6 +46,7 @@ const std::map<std::string, std::vector<std::string>> kPictures = {
     {"fig5_convergence", {"fig5_convergence"}},
     {"fig6_formation", {"fig6_formation", "fig7_costs"}},
     {"fig8_strategies", {"fig8_strategies"}},
+    {"fig8_bs_reward", {"fig8_strategies"}},
     {"fig9_completion", {"fig9_completion"}},
     {"regime_sweep", {"regime_map"}},
 };

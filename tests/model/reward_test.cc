@@ -24,6 +24,22 @@ TEST(Reward, WeighsEnergyDeliveredAndSensedBits) {
   EXPECT_EQ(w.last[0].safety_violations, 0);
 }
 
+TEST(Reward, TransmissionBsCountsOnlyTheBitsSentToTheBs) {
+  Scenario s = scene({{0, 0}, {500, 0}}, {});
+  WorldState w = initial_state(s);
+  w.formation.link(1).next_hop = 2;  // UAV 1 relays through UAV 2, UAV 2 sends to the BS
+  for (auto& out : w.last) out.energy_j = 842.45, out.sent_bits = 4'000'000;
+  reward(s, w);
+  // hop (the paper): both count their 4 Mbit: -0.1 + 4 = 3.9.
+  EXPECT_NEAR(w.last[0].reward, 3.9, 1e-12);
+  EXPECT_NEAR(w.last[1].reward, 3.9, 1e-12);
+  // bs: UAV 1's U2U bits earn nothing: -0.1; UAV 2's U2B bits still 3.9.
+  s.reward.transmission = "bs";
+  reward(s, w);
+  EXPECT_NEAR(w.last[0].reward, -0.1, 1e-12);
+  EXPECT_NEAR(w.last[1].reward, 3.9, 1e-12);
+}
+
 TEST(Reward, SafetyPenaltyPerCloseNeighbour) {
   const Scenario s = scene({{0, 0}, {10, 0}, {0, 15}}, {});
   WorldState w = initial_state(s);
