@@ -86,6 +86,13 @@ def bands(ax, rows, x, scale=1.0, only=None, floor=None):
     ax.grid(alpha=0.3)
 
 
+def panel(ax, title, xlabel, ylabel=None):
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel(xlabel)
+    if ylabel:
+        ax.set_ylabel(ylabel)
+
+
 def figure(panels, width=5.0, height=4.0):
     fig = Figure(figsize=(width * panels, height))
     return fig, [fig.add_subplot(1, panels, i + 1) for i in range(panels)]
@@ -101,6 +108,16 @@ def save(fig, root, name):
     print(path)
 
 
+def per_uav(ax, rows, variant, column, scale=1.0):
+    """One line per UAV of the variant: column (times scale) against the slot."""
+    for k, (uav, group) in enumerate(by([r for r in rows if r["variant"] == variant],
+                                        "uav").items()):
+        ax.plot([number(r, "slot") for r in group], [number(r, column) * scale for r in group],
+                color=COLOURS[k % len(COLOURS)], label=f"UAV {uav}")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+
+
 def scene(ax, rows, variant):
     """The BS, the GUs and the area of one variant's scenario."""
     for r in rows:
@@ -112,7 +129,8 @@ def scene(ax, rows, variant):
             ax.annotate("BS", (x, y), fontsize=7, xytext=(-14, -10), textcoords="offset points")
         elif r["kind"] == "gu":
             ax.scatter([x], [y], marker="s", s=20, color="gray", zorder=3)
-            ax.annotate(f"GU{r['id']}", (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+            ax.annotate(f"GU{r['id']}", (x, y), fontsize=6, xytext=(3, 3),
+                        textcoords="offset points")
     area = {r["id"]: (number(r, "x"), number(r, "y")) for r in rows
             if r["variant"] == variant and r["kind"] == "area"}
     if "min" in area and "max" in area:
@@ -168,9 +186,7 @@ def fig4_sensed(root):
         variants = [v for v in by(total, "variant")
                     if (v.endswith("_same") if suffix else not v.endswith("_same"))]
         bands(ax, total, "slot", 1e-6, only=variants)
-        ax.set_title(f"cumulative sensed data, {case}", fontsize=9)
-        ax.set_xlabel("slot")
-        ax.set_ylabel("Mbit")
+        panel(ax, f"cumulative sensed data, {case}", "slot", "Mbit")
     save(fig, root, "fig4_sensed")
 
 
@@ -178,13 +194,10 @@ def fig5_convergence(root):
     reward, variance = read_table(root, "fig5_reward.csv"), read_table(root, "fig5_variance.csv")
     fig, axes = figure(2)
     bands(axes[0], reward, "episode")
-    axes[0].set_title("(a) evaluation reward", fontsize=9)
-    axes[0].set_xlabel("training episodes")
-    axes[0].set_ylabel("reward (sum over UAVs)")
+    panel(axes[0], "(a) evaluation reward", "training episodes", "reward (sum over UAVs)")
     bands(axes[1], variance, "episode", floor=0.01)
-    axes[1].set_title("(b) variance of the training reward, sliding window\n"
-                      "(band floored at 1 % of the mean on the log axis)", fontsize=9)
-    axes[1].set_xlabel("training episode")
+    panel(axes[1], "(b) variance of the training reward, sliding window\n"
+          "(band floored at 1 % of the mean on the log axis)", "training episode")
     axes[1].set_yscale("log")
     save(fig, root, "fig5_convergence")
 
@@ -195,19 +208,9 @@ def fig6_formation(root):
     fig, axes = figure(2)
     paths(axes[0], rows, variant, hop_markers=True)
     axes[0].set_aspect("equal")
-    axes[0].set_title("(a) formation: hollow = U2B, filled = U2U", fontsize=9)
-    axes[0].set_xlabel("x (m)")
-    axes[0].set_ylabel("y (m)")
-    for k, (uav, group) in enumerate(by([r for r in rows if r["variant"] == variant],
-                                        "uav").items()):
-        axes[1].plot([number(r, "slot") for r in group],
-                     [number(r, "buffer_bits") / 1e6 for r in group],
-                     color=COLOURS[k % len(COLOURS)], label=f"UAV {uav}")
-    axes[1].set_title("(b) the UAVs' buffers", fontsize=9)
-    axes[1].set_xlabel("slot")
-    axes[1].set_ylabel("Mbit")
-    axes[1].legend(fontsize=7)
-    axes[1].grid(alpha=0.3)
+    panel(axes[0], "(a) formation: hollow = U2B, filled = U2U", "x (m)", "y (m)")
+    per_uav(axes[1], rows, variant, "buffer_bits", 1e-6)
+    panel(axes[1], "(b) the UAVs' buffers", "slot", "Mbit")
     save(fig, root, "fig6_formation")
 
 
@@ -217,15 +220,9 @@ def fig7_costs(root):
     fig, axes = figure(2)
     for col, ax, title in (("cost_c", axes[0], "(a) cost c_i(t), eq. 13"),
                            ("balance_b", axes[1], "(b) load balance b_i(t), eq. 12 (s)")):
-        for k, (uav, group) in enumerate(by([r for r in rows if r["variant"] == variant],
-                                            "uav").items()):
-            ax.plot([number(r, "slot") for r in group], [number(r, col) for r in group],
-                    color=COLOURS[k % len(COLOURS)], label=f"UAV {uav}")
-        ax.set_title(title, fontsize=9)
-        ax.set_xlabel("slot")
+        per_uav(ax, rows, variant, col)
+        panel(ax, title, "slot")
         ax.set_yscale("symlog")
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
     save(fig, root, "fig7_costs")
 
 
@@ -233,12 +230,9 @@ def fig8_strategies(root):
     reward, buffer = read_table(root, "fig8_reward.csv"), read_table(root, "fig8_max_buffer.csv")
     fig, axes = figure(2)
     bands(axes[0], reward, "episode")
-    axes[0].set_title("(a) evaluation reward per formation strategy", fontsize=9)
-    axes[0].set_xlabel("training episodes")
+    panel(axes[0], "(a) evaluation reward per formation strategy", "training episodes")
     bands(axes[1], buffer, "slot", 1e-6)
-    axes[1].set_title("(b) largest UAV buffer, last evaluation", fontsize=9)
-    axes[1].set_xlabel("slot")
-    axes[1].set_ylabel("Mbit")
+    panel(axes[1], "(b) largest UAV buffer, last evaluation", "slot", "Mbit")
     save(fig, root, "fig8_strategies")
 
 
@@ -247,9 +241,7 @@ def fig9_completion(root):
                              read_table(root, "fig9_completion.csv"))
     fig, axes = figure(2)
     bands(axes[0], remaining, "slot", 1e-6)
-    axes[0].set_title("(a) data remaining at GUs and UAVs, last evaluation", fontsize=9)
-    axes[0].set_xlabel("slot")
-    axes[0].set_ylabel("Mbit")
+    panel(axes[0], "(a) data remaining at GUs and UAVs, last evaluation", "slot", "Mbit")
     for k, (strategy, group) in enumerate(by(completion, "strategy").items()):
         xs = [number(r, "workload_bits_per_gu") / 1e6 for r in group]
         colour = COLOURS[k % len(COLOURS)]
@@ -258,9 +250,7 @@ def fig9_completion(root):
         axes[1].fill_between(xs, [number(r, "low") for r in group],
                              [number(r, "high") for r in group], color=colour, alpha=0.2,
                              linewidth=0)
-    axes[1].set_title("(b) completion slot (T + 1 if not completed)", fontsize=9)
-    axes[1].set_xlabel("workload per GU (Mbit)")
-    axes[1].set_ylabel("slot")
+    panel(axes[1], "(b) completion slot (T + 1 if not completed)", "workload per GU (Mbit)", "slot")
     axes[1].legend(fontsize=7)
     axes[1].grid(alpha=0.3)
     save(fig, root, "fig9_completion")

@@ -67,29 +67,22 @@ void write_claims(const std::vector<ComparisonResult>& results, const std::strin
     const std::string v = verdict(group);
     for (const auto& r : group) {
       const Comparison& c = r.comparison;
-      t.add({c.claim,
-             c.metric,
-             c.better == Better::kHigher ? "higher" : "lower",
-             c.a,
-             c.b,
-             cell(r.ia.n),
-             cell(r.ia.mean),
-             cell(r.ia.low),
-             cell(r.ia.high),
-             cell(r.ib.n),
-             cell(r.ib.mean),
-             cell(r.ib.low),
-             cell(r.ib.high),
-             c.test == PrimaryTest::kWelch ? "welch" : "mann_whitney",
-             cell(r.welch.statistic),
-             cell(r.welch.df),
-             cell(r.welch.p_value),
-             cell(r.welch.effect_size),
-             cell(r.mann_whitney.statistic),
-             cell(r.mann_whitney.p_value),
-             cell(r.mann_whitney.effect_size),
-             r.winner,
-             v});
+      std::vector<std::string> row = {c.claim, c.metric,
+                                      c.better == Better::kHigher ? "higher" : "lower", c.a, c.b};
+      for (const stats::Interval* i : {&r.ia, &r.ib}) {
+        for (double x : {static_cast<double>(i->n), i->mean, i->low, i->high}) {
+          row.push_back(cell(x));
+        }
+      }
+      row.push_back(c.test == PrimaryTest::kWelch ? "welch" : "mann_whitney");
+      for (double x :
+           {r.welch.statistic, r.welch.df, r.welch.p_value, r.welch.effect_size,
+            r.mann_whitney.statistic, r.mann_whitney.p_value, r.mann_whitney.effect_size}) {
+        row.push_back(cell(x));
+      }
+      row.push_back(r.winner);
+      row.push_back(v);
+      t.add(std::move(row));
     }
   }
   t.write(file);
