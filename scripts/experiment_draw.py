@@ -93,9 +93,12 @@ def panel(ax, title, xlabel, ylabel=None):
         ax.set_ylabel(ylabel)
 
 
-def figure(panels, width=5.0, height=4.0):
-    fig = Figure(figsize=(width * panels, height))
-    return fig, [fig.add_subplot(1, panels, i + 1) for i in range(panels)]
+def figure(panels, width=5.0, height=4.0, columns=None):
+    """A figure of `panels` panels in rows of `columns` (default: one row)."""
+    columns = columns or panels
+    rows = (panels + columns - 1) // columns
+    fig = Figure(figsize=(width * columns, height * rows))
+    return fig, [fig.add_subplot(rows, columns, i + 1) for i in range(panels)]
 
 
 def save(fig, root, name):
@@ -169,7 +172,7 @@ def fig3_trajectories(root):
     variants = list(by(rows, "variant"))
     shown = [v for v in ("bo", "layered", "bo_maddpg", "bo_maddpg_same") if v in variants]
     shown = shown or variants
-    fig, axes = figure(len(shown), 4.2, 4.2)
+    fig, axes = figure(len(shown), 4.6, 4.6, columns=2)  # 2 x 2 as the paper's
     for ax, v in zip(axes, shown):
         scene(ax, sc, v)
         paths(ax, rows, v, hop_markers=False)
