@@ -182,14 +182,16 @@ def fig3_trajectories(root):
 
 
 def fig4_sensed(root):
+    per_slot = read_table(root, "fig4_sensed.csv")
     total = read_table(root, "fig4_cumulative.csv")
-    fig, axes = figure(2)
-    for ax, case, suffix in ((axes[0], "case I (random starts)", ""),
-                             (axes[1], "case II (one start)", "_same")):
-        variants = [v for v in by(total, "variant")
-                    if (v.endswith("_same") if suffix else not v.endswith("_same"))]
-        bands(ax, total, "slot", 1e-6, only=variants)
-        panel(ax, f"cumulative sensed data, {case}", "slot", "Mbit")
+    fig, axes = figure(4, columns=2)
+    for k, (case, same) in enumerate((("case I (random starts)", False),
+                                      ("case II (one start)", True))):
+        variants = [v for v in by(total, "variant") if v.endswith("_same") == same]
+        bands(axes[k], per_slot, "slot", 1e-6, only=variants)
+        panel(axes[k], f"sensed data per slot, {case}", "slot", "Mbit")
+        bands(axes[2 + k], total, "slot", 1e-6, only=variants)
+        panel(axes[2 + k], f"cumulative sensed data, {case}", "slot", "Mbit")
     save(fig, root, "fig4_sensed")
 
 
