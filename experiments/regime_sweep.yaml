@@ -23,6 +23,13 @@ grid:
 quick:
   seeds: 2
   set: [episode.slots=30]
+  grid:
+    bs.position: [[1000, 1000], [6000, 6000]]
+    gus.data_bits: [20e6]
+    uavs.count: [3]
+    formation.hold: [links]
+    formation.relay: [any, closer]
+    formation.strategy: [eda_nf, non_coop, buffer, dynamic_nf]
 runs:
   - name: tour
     policy: nearest_gu

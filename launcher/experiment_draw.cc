@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -37,7 +38,12 @@ int draw_experiment(const ExperimentSpec& spec, const std::vector<ExperimentRun>
   const std::filesystem::path root = out / spec.name;
   FigureInput in;
   in.experiment = spec.name;
-  for (const auto& v : spec.variants) in.variants.push_back(v.name);
+  // The run list's variants (the quick version's may differ from the file's), in its order.
+  for (const ExperimentRun& run : runs) {
+    if (std::find(in.variants.begin(), in.variants.end(), run.variant) == in.variants.end()) {
+      in.variants.push_back(run.variant);
+    }
+  }
   in.tables = root / "tables";
   for (const ExperimentRun& run : runs) {
     if (run_state(run.out, run.episodes) == RunState::kFinished) {
@@ -56,8 +62,8 @@ int draw_experiment(const ExperimentSpec& spec, const std::vector<ExperimentRun>
       "",
       fmt::format("Drawn from {} of {} runs ({} seeds x {} variants planned). Intervals: 95 % "
                   "Student t over seeds.",
-                  in.runs.size(), runs.size(), runs.size() / spec.variants.size(),
-                  spec.variants.size()),
+                  in.runs.size(), runs.size(), runs.size() / in.variants.size(),
+                  in.variants.size()),
       ""};
   std::vector<ComparisonResult> claims;
   int status = 0;

@@ -103,13 +103,13 @@ std::string name_part(const std::string& text) {
   return out;
 }
 
-std::vector<GridAxis> read_grid(const Reader& r, const YAML::Node& g) {
-  if (!g.IsMap() || g.size() == 0) r.fail(g, "grid", "must be a map of KEY: [values, ...]");
+std::vector<GridAxis> read_grid(const Reader& r, const YAML::Node& g, const std::string& name) {
+  if (!g.IsMap() || g.size() == 0) r.fail(g, name, "must be a map of KEY: [values, ...]");
   std::vector<GridAxis> axes;
   for (const auto& kv : g) {
     GridAxis axis;
     axis.key = kv.first.as<std::string>();
-    const std::string key = "grid." + axis.key;
+    const std::string key = name + "." + axis.key;
     if (!kv.second.IsSequence() || kv.second.size() == 0) {
       r.fail(kv.second, key, "must be a non-empty list of values");
     }
@@ -186,7 +186,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
 
   if (const YAML::Node q = root["quick"]) {
     if (!q.IsMap()) r.fail(q, "quick", "must be a map");
-    r.only_keys(q, "quick.", {"episodes", "seeds", "eval_every", "eval_episodes", "set"});
+    r.only_keys(q, "quick.", {"episodes", "seeds", "eval_every", "eval_episodes", "set", "grid"});
     if (q["episodes"]) spec.quick.episodes = r.integer(q["episodes"], "quick.episodes", 1);
     if (q["seeds"]) spec.quick.seeds = r.integer(q["seeds"], "quick.seeds", 1);
     if (q["eval_every"]) spec.quick.eval_every = r.integer(q["eval_every"], "quick.eval_every", 0);
@@ -244,14 +244,21 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
     if (v["set"]) variant.sets = r.sets(v["set"], key + ".set");
     spec.variants.push_back(std::move(variant));
   }
-  if (const YAML::Node g = root["grid"]) {
-    spec.variants = crossed(spec.variants, read_grid(r, g));
+  // The runs as written, crossed with the grid (and, for --quick, with quick's grid instead).
+  const std::vector<ExperimentVariant> entries = spec.variants;
+  auto grid = [&](const YAML::Node& g, const std::string& key) {
+    std::vector<ExperimentVariant> out = crossed(entries, read_grid(r, g, key));
     std::set<std::string> crossed_names;
-    for (const auto& v : spec.variants) {
+    for (const auto& v : out) {
       if (!crossed_names.insert(v.name).second) {
-        r.fail(g, "grid", "two combinations give the variant name '" + v.name + "'");
+        r.fail(g, key, "two combinations give the variant name '" + v.name + "'");
       }
     }
+    return out;
+  };
+  if (const YAML::Node g = root["grid"]) spec.variants = grid(g, "grid");
+  if (root["quick"] && root["quick"]["grid"]) {
+    spec.quick.variants = grid(root["quick"]["grid"], "quick.grid");
   }
   return spec;
 }
@@ -281,6 +288,10 @@ std::vector<ExperimentSpec> load_experiments(const std::filesystem::path& dir) {
   return out;
 }
 
+const std::vector<ExperimentVariant>& variants_of(const ExperimentSpec& spec, bool quick) {
+  return quick && spec.quick.variants ? *spec.quick.variants : spec.variants;
+}
+
 std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOptions& options,
                                   const std::filesystem::path& out) {
   const ExperimentQuick none;
@@ -288,7 +299,7 @@ std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOption
   const int seeds = options.seeds.value_or(q.seeds.value_or(spec.seeds));
   std::vector<ExperimentRun> runs;
   for (int seed = 1; seed <= seeds; ++seed) {
-    for (const ExperimentVariant& v : spec.variants) {
+    for (const ExperimentVariant& v : variants_of(spec, options.quick)) {
       ExperimentRun run;
       run.id = v.name + "-s" + std::to_string(seed);
       run.variant = v.name;

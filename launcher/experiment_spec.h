@@ -4,7 +4,7 @@
 //
 //   description: one line            episodes: 60        seeds: 5 (default)
 //   config: ../configs/paper.yaml    eval_every: 5       eval_episodes: 1
-//   set: [KEY=VALUE, ...]            quick: {episodes, seeds, eval_every, eval_episodes, set}
+//   set: [KEY=VALUE, ...]            quick: {episodes, seeds, eval_every, eval_episodes, set, grid}
 //   runs: [{name: bo_maddpg, algo: bo_maddpg, set: [...]}, {name: n, policy: nearest_gu}, ...]
 //   figures: [fig5_convergence, ...]  (launcher/figures/figures.h: the tables and claims drawn)
 //   grid: {KEY: [V1, V2, ...], ...}   every run entry crossed with every combination: the variant
@@ -36,6 +36,8 @@ struct ExperimentQuick {
   std::optional<int> eval_every;
   std::optional<int> eval_episodes;
   std::vector<std::string> sets;  // applied after the experiment's `set`, before a variant's
+  // quick.grid: the runs crossed with this grid instead of the experiment's `grid`.
+  std::optional<std::vector<ExperimentVariant>> variants;
 };
 
 struct ExperimentSpec {
@@ -84,6 +86,9 @@ ExperimentSpec load_experiment(const std::filesystem::path& file);
 
 // Every DIR/*.yaml, sorted by name. Throws ConfigError when DIR is not a folder.
 std::vector<ExperimentSpec> load_experiments(const std::filesystem::path& dir);
+
+// The variants the run list is made of: the file's, or with `quick` and a quick.grid, those.
+const std::vector<ExperimentVariant>& variants_of(const ExperimentSpec& spec, bool quick);
 
 // The run list, seed by seed and in each seed the variants in file order, so that an interrupted
 // experiment has every variant of its first seeds.

@@ -175,6 +175,18 @@ TEST(ExperimentSpec, GridCrossesEveryRunWithEveryCombination) {
             "name 'a-1e6'");
 }
 
+TEST(ExperimentSpec, QuickGridReplacesTheGridForTheQuickVersion) {
+  const ExperimentSpec s = parse(
+      "description: d\nepisodes: 2\ngrid: {uavs.count: [3, 6, 9]}\n"
+      "quick: {seeds: 1, grid: {uavs.count: [3]}}\nruns: [{name: a}]\n");
+  ASSERT_EQ(s.variants.size(), 3u);
+  const auto quick = expand(s, {.seeds = std::nullopt, .quick = true}, "out");
+  ASSERT_EQ(quick.size(), 1u);  // 1 quick seed x 1 quick combination
+  EXPECT_EQ(quick[0].id, "a-3-s1");
+  EXPECT_EQ(quick[0].sets, std::vector<std::string>{"uavs.count=3"});
+  EXPECT_EQ(expand(s, {}, "out").size(), 15u);  // the full version: 5 seeds x 3
+}
+
 TEST(ExperimentSpec, FiguresAreNamesOfTheFigureRegistry) {
   EXPECT_EQ(parse("description: d\nepisodes: 2\nfigures: [fig5_convergence, fig7_costs]\n"
                   "runs: [{name: a}]\n")
