@@ -47,11 +47,8 @@ FigureOutput fig9_completion(const FigureInput& in) {
     Outcome o{
         run.seed, static_cast<double>(sc.episode_slots + 1), false,
         remaining_per_slot(trace, static_cast<double>(sc.total_workload_bits()), sc.episode_slots)};
-    for (std::size_t t = 0; t < o.remaining.size(); ++t) {
-      if (o.remaining[t] <= 0.5) {  // bits are whole: what is left is 0
-        o.completion = static_cast<double>(t), o.completed = true;
-        break;
-      }
+    if (const auto done = completion_slot(o.remaining)) {
+      o.completion = *done, o.completed = true;
     }
     slots = sc.episode_slots;
     const double per_gu = sc.gus.empty() ? 0.0 : static_cast<double>(sc.gus[0].data_bits);

@@ -39,12 +39,7 @@ Outcome outcome(const FinishedRun& run, const Scenario& sc) {
   Outcome o;
   o.seed = run.seed;
   o.completion = sc.episode_slots + 1;
-  for (std::size_t t = 0; t < remaining.size(); ++t) {
-    if (remaining[t] <= 0.5) {
-      o.completion = static_cast<double>(t), o.completed = true;
-      break;
-    }
-  }
+  if (const auto done = completion_slot(remaining)) o.completion = *done, o.completed = true;
   o.delivered_fraction = workload > 0 ? 1.0 - remaining.back() / workload : 1.0;
   double u2u = 0;
   for (const UavSlot& s : trace.rows) u2u += s.next_hop != 0;

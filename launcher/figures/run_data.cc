@@ -107,4 +107,11 @@ std::vector<double> remaining_per_slot(const EpisodeTrace& trace, double workloa
   return out;
 }
 
+std::optional<int> completion_slot(const std::vector<double>& remaining) {
+  for (std::size_t t = 0; t < remaining.size(); ++t) {
+    if (remaining[t] <= 0.5) return static_cast<int>(t);  // bits are whole: what is left is 0
+  }
+  return std::nullopt;
+}
+
 }  // namespace skyweave

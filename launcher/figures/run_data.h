@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,5 +54,8 @@ Config run_config(const std::filesystem::path& run);
 // workload - cumulative delivered, after each slot, padded with the last value up to `slots`
 // (an episode that completed early stays at 0).
 std::vector<double> remaining_per_slot(const EpisodeTrace& trace, double workload_bits, int slots);
+
+// The first slot after which nothing remains (remaining_per_slot's series), or none.
+std::optional<int> completion_slot(const std::vector<double>& remaining);
 
 }  // namespace skyweave

@@ -71,5 +71,11 @@ TEST(LearningMetrics, RemainingDataCountsOnlyWhatReachesTheBs) {
   EXPECT_EQ(remaining_per_slot(trace, 100, 4), (std::vector<double>{90, 60, 60, 60}));
 }
 
+TEST(LearningMetrics, CompletionIsTheFirstSlotWithNothingLeft) {
+  EXPECT_EQ(completion_slot({90, 30, 0, 0}), 2);
+  EXPECT_EQ(completion_slot({90, 30, 1}), std::nullopt);  // one bit left is not complete
+  EXPECT_EQ(completion_slot({}), std::nullopt);
+}
+
 }  // namespace
 }  // namespace skyweave
