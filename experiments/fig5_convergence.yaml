@@ -9,10 +9,10 @@ eval_episodes: 1
 seeds: 5
 figures: [fig5_convergence]
 quick:
-  episodes: 6
+  episodes: 4
   eval_every: 2
   seeds: 2
-  set: [episode.slots=50]
+  set: [episode.slots=40]
 runs:
   - name: bo_maddpg
     algo: bo_maddpg
