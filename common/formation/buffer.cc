@@ -21,7 +21,7 @@ FormationDecision BufferFormation::decide(const Scenario& s, const std::vector<U
     double best_d = s.formation.d_k;  // strict: only d_ij < d_k qualifies
     for (int j = 1; j <= n; ++j) {
       if (j == i || status[j - 1].buffer_bits >= threshold) continue;
-      if (nodes.distance(j, kBaseStation) >= nodes.distance(i, kBaseStation)) continue;
+      if (!nearer_the_bs(nodes, j, i)) continue;
       const double d = nodes.distance(i, j);
       if (d < best_d && can_relay(status, hops, i, j)) {  // strict: ties keep the lower id
         best_d = d;

@@ -27,9 +27,12 @@ FormationDecision keep_formation(const Scenario& s, const Formation& current,
   return FormationDecision{current, std::move(scores), false};
 }
 
+bool nearer_the_bs(const NodePositions& nodes, int relay, int sender) {
+  return nodes.distance(relay, kBaseStation) < nodes.distance(sender, kBaseStation);
+}
+
 bool relay_allowed(const Scenario& s, const NodePositions& nodes, int sender, int relay) {
-  if (s.formation.relay != "closer") return true;
-  return nodes.distance_sq(relay, kBaseStation) < nodes.distance_sq(sender, kBaseStation);
+  return s.formation.relay == FormationParams::Relay::kAny || nearer_the_bs(nodes, relay, sender);
 }
 
 bool can_relay(const std::vector<UavStatus>& status, const Formation& hops, int sender, int relay) {

@@ -27,8 +27,11 @@ FormationDecision keep_formation(const Scenario& s, const Formation& current,
 // would not close a relay cycle.
 bool can_relay(const std::vector<UavStatus>& status, const Formation& hops, int sender, int relay);
 
+// Whether UAV `relay` is strictly nearer the BS antenna (3-D distance) than UAV `sender`.
+bool nearer_the_bs(const NodePositions& nodes, int relay, int sender);
+
 // `formation.relay`: whether the rule lets `sender` relay through `relay` at all: always under
-// "any"; under "closer" only when `relay` is strictly nearer the BS, so that relayed data moves
+// kAny; under kCloser only when `relay` is strictly nearer the BS, so that relayed data moves
 // towards the BS and two co-located UAVs never relay through each other.
 bool relay_allowed(const Scenario& s, const NodePositions& nodes, int sender, int relay);
 

@@ -48,7 +48,7 @@ FormationDecision EdaNf::decide(const Scenario& s, const std::vector<UavStatus>&
                                 const Formation& current) const {
   FormationScores scores = formation_scores(s, status);
   if (!eda_nf_must_reform(s, status, current, scores.balance)) {
-    if (s.formation.hold == "hops")
+    if (s.formation.hold == FormationParams::Hold::kHops)
       return decide_with_hops(s, status, current, current, std::move(scores));
     return keep_formation(s, current, std::move(scores));
   }

@@ -237,10 +237,12 @@ std::vector<SchemaEntry> build_schema() {
              "weight of the delivered-data term R_d"),
       number("reward.g3", SKYWEAVE_FIELD(scenario.reward.g3), "1", "", any,
              "weight of the sensed-data term R_s"),
-      choice("reward.transmission", SKYWEAVE_FIELD(scenario.reward.transmission), "hop",
-             names({"hop", "bs"}),
-             "what R_d counts: hop = bits sent to the BS or the next-hop UAV (the paper), bs = "
-             "bits sent to the BS only"),
+      choice(
+          "reward.transmission", SKYWEAVE_FIELD(scenario.reward.transmission), "hop",
+          std::vector<std::pair<std::string, RewardWeights::Transmission>>{
+              {"hop", RewardWeights::Transmission::kHop}, {"bs", RewardWeights::Transmission::kBs}},
+          "what R_d counts: hop = bits sent to the BS or the next-hop UAV (the paper), bs = "
+          "bits sent to the BS only"),
       integer("episode.slots", SKYWEAVE_FIELD(scenario.episode_slots), "200", "slots",
               Range::closed(1, 1e6), "episode length T"),
       choice("formation.strategy", SKYWEAVE_FIELD(scenario.formation.strategy), "eda_nf",
@@ -260,13 +262,16 @@ std::vector<SchemaEntry> build_schema() {
       number("formation.dynamic_margin", SKYWEAVE_FIELD(scenario.formation.dynamic_margin), "0.1",
              "", non_negative, "cost margin of `dynamic_nf`"),
       choice("formation.hold", SKYWEAVE_FIELD(scenario.formation.hold), "links",
-             names({"links", "hops"}),
+             std::vector<std::pair<std::string, FormationParams::Hold>>{
+                 {"links", FormationParams::Hold::kLinks}, {"hops", FormationParams::Hold::kHops}},
              "what eda_nf keeps between re-formings: links = hops and sub-channels, hops = the "
              "sub-channels reassigned every slot"),
-      choice("formation.relay", SKYWEAVE_FIELD(scenario.formation.relay), "any",
-             names({"any", "closer"}),
-             "whom eda_nf and dynamic_nf may relay through: any UAV, or only one nearer the BS "
-             "than the sender"),
+      choice(
+          "formation.relay", SKYWEAVE_FIELD(scenario.formation.relay), "any",
+          std::vector<std::pair<std::string, FormationParams::Relay>>{
+              {"any", FormationParams::Relay::kAny}, {"closer", FormationParams::Relay::kCloser}},
+          "whom eda_nf and dynamic_nf may relay through: any UAV, or only one nearer the BS "
+          "than the sender"),
       {"policy.waypoints", "list of lists of [x, y]", "[]", "m",
        "a list of at most uavs.count lists of [x, y] points inside the area",
        "scripted route of each UAV (UAV i follows list i-1; a UAV without a list hovers)",

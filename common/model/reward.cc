@@ -18,7 +18,7 @@ void reward(const Scenario& s, WorldState& w) {
       if (j != i && d.x * d.x + d.y * d.y < d_min_sq) ++close;
     }
     UavSlotOutcome& out = w.last[i];
-    const bool counted = s.reward.transmission != "bs" ||
+    const bool counted = s.reward.transmission == RewardWeights::Transmission::kHop ||
                          w.formation.next_hop(static_cast<int>(i) + 1) == kBaseStation;
     out.safety_violations = close;
     out.reward = s.reward.g1 * (-out.energy_j / energy_scale) +

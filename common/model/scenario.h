@@ -85,9 +85,10 @@ struct RewardWeights {
   double g1 = 0.1;  // energy
   double g2 = 1.0;  // delivered
   double g3 = 1.0;  // sensed
-  // What R_d counts: "hop" (the paper: bits sent to the BS or to the next-hop UAV) or "bs" (only
+  // What R_d counts: kHop (the paper: bits sent to the BS or to the next-hop UAV) or kBs (only
   // bits sent straight to the BS, so that moving data between UAVs earns nothing by itself).
-  std::string transmission = "hop";
+  enum class Transmission { kHop, kBs };
+  Transmission transmission = Transmission::kHop;
 };
 
 struct FormationParams {
@@ -98,12 +99,14 @@ struct FormationParams {
   double lambda = 1.0;                              // weight of the buffer in the cost of eq. (13)
   std::int64_t buffer_threshold_bits = 20'000'000;  // D_thr of `buffer`
   double dynamic_margin = 0.1;                      // margin of `dynamic_nf`
-  // What EDA-NF keeps between re-formings: "links" (hops and sub-channels) or "hops" (the
+  // What EDA-NF keeps between re-formings: kLinks (hops and sub-channels) or kHops (the
   // sub-channels reassigned every slot over the kept hops).
-  std::string hold = "links";
-  // Which UAVs eda_nf and dynamic_nf may relay through: "any" (Algorithm 1 as written) or
-  // "closer" (only a UAV nearer the BS than the sender, as `buffer` always requires).
-  std::string relay = "any";
+  enum class Hold { kLinks, kHops };
+  Hold hold = Hold::kLinks;
+  // Which UAVs eda_nf and dynamic_nf may relay through: kAny (Algorithm 1 as written) or kCloser
+  // (only a UAV nearer the BS than the sender, as `buffer` always requires).
+  enum class Relay { kAny, kCloser };
+  Relay relay = Relay::kAny;
 };
 
 struct Scenario {

@@ -34,7 +34,7 @@ TEST(DynamicNf, RelayCloserStopsThePingPongOfCoLocatedUavs) {
   Scenario s = scene(2, 3);
   const std::vector<UavStatus> st{uav(1, {0, 0}, 10'000'000), uav(2, {0, 0}, 0)};
   EXPECT_EQ(hops_of(DynamicNf().decide(s, st, Formation(2)).formation), (std::vector<int>{2, 0}));
-  s.formation.relay = "closer";
+  s.formation.relay = FormationParams::Relay::kCloser;
   EXPECT_EQ(hops_of(DynamicNf().decide(s, st, Formation(2)).formation), (std::vector<int>{0, 0}));
 }
 

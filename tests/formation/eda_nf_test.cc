@@ -75,7 +75,7 @@ TEST(EdaNf, HoldHopsReassignsTheSubChannelsOfAKeptFormation) {
   EXPECT_FALSE(kept.changed);
   EXPECT_EQ(channels_of(kept.formation), (std::vector<ChannelMask>{chans({1}), 0}));
   // hops: the hops kept (both to the BS), the channel goes to UAV 2, the one with data.
-  s.formation.hold = "hops";
+  s.formation.hold = FormationParams::Hold::kHops;
   const FormationDecision hops = EdaNf().decide(s, next, formed);
   EXPECT_EQ(hops_of(hops.formation), (std::vector<int>{0, 0}));
   EXPECT_EQ(channels_of(hops.formation), (std::vector<ChannelMask>{0, chans({1})}));
@@ -92,7 +92,7 @@ TEST(EdaNf, RelayCloserKeepsCoLocatedUavsFromRelayingThroughEachOther) {
   auto st = heavy_far_scene();
   st[0].position = {300, 300};
   EXPECT_EQ(hops_of(EdaNf().decide(s, st, Formation(3)).formation), (std::vector<int>{0, 0, 1}));
-  s.formation.relay = "closer";
+  s.formation.relay = FormationParams::Relay::kCloser;
   EXPECT_EQ(hops_of(EdaNf().decide(s, st, Formation(3)).formation), (std::vector<int>{0, 0, 0}));
   // The scene as it was (UAV 1 at (600, 600), 570.6 m from the BS against UAV 3's 992.8 m):
   // 1 is nearer, so `closer` keeps Algorithm 1's 3 -> 1.

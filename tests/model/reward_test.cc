@@ -34,7 +34,7 @@ TEST(Reward, TransmissionBsCountsOnlyTheBitsSentToTheBs) {
   EXPECT_NEAR(w.last[0].reward, 3.9, 1e-12);
   EXPECT_NEAR(w.last[1].reward, 3.9, 1e-12);
   // bs: UAV 1's U2U bits earn nothing: -0.1; UAV 2's U2B bits still 3.9.
-  s.reward.transmission = "bs";
+  s.reward.transmission = RewardWeights::Transmission::kBs;
   reward(s, w);
   EXPECT_NEAR(w.last[0].reward, -0.1, 1e-12);
   EXPECT_NEAR(w.last[1].reward, 3.9, 1e-12);

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "tests/stats/t_density.h"
+
 namespace skyweave::stats {
 namespace {
 
@@ -41,18 +43,9 @@ TEST(StatsWelch, ZeroVarianceInOneSampleLeavesTheOthersDf) {
   EXPECT_NEAR(r.effect_size, -2.0 * std::sqrt(kPi), 1e-13);
 }
 
-// P(|T_df| >= t) = 1 - 2 int_0^t f, by composite Simpson, the constant from std::tgamma.
+// P(|T_df| >= t) = 1 - 2 int_0^t f (t_density.h).
 double two_sided_by_integration(double t, double df) {
-  const double c = std::tgamma(0.5 * (df + 1.0)) / (std::sqrt(df * kPi) * std::tgamma(0.5 * df));
-  const int n = 20000;  // even
-  const double h = t / n;
-  double sum = 0.0;
-  for (int i = 0; i <= n; ++i) {
-    const double s = i * h;
-    const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    sum += w * c * std::pow(1.0 + s * s / df, -0.5 * (df + 1.0));
-  }
-  return 1.0 - 2.0 * sum * h / 3.0;
+  return 1.0 - 2.0 * testing::t_density_integral(t, df);
 }
 
 TEST(StatsWelch, UnequalSizesAndVariancesGiveAFractionalDf) {

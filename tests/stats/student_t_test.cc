@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "tests/stats/t_density.h"
+
 namespace skyweave::stats {
 namespace {
 
@@ -31,21 +33,8 @@ double cdf_df4(double t) {
   return 0.5 + 0.75 * s - 0.25 * s * s * s;
 }
 
-// P(T <= t) for t >= 0 by composite Simpson over the density from 0, the constant
-// Gamma((df + 1) / 2) / (sqrt(df pi) Gamma(df / 2)) from std::tgamma: a route that shares nothing
-// with the continued fraction.
-double cdf_by_integration(double t, double df) {
-  const double c = std::tgamma(0.5 * (df + 1.0)) / (std::sqrt(df * kPi) * std::tgamma(0.5 * df));
-  const int n = 20000;  // even
-  const double h = t / n;
-  double sum = 0.0;
-  for (int i = 0; i <= n; ++i) {
-    const double s = i * h;
-    const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    sum += w * c * std::pow(1.0 + s * s / df, -0.5 * (df + 1.0));
-  }
-  return 0.5 + sum * h / 3.0;
-}
+// P(T <= t) for t >= 0 by integrating the density (t_density.h).
+double cdf_by_integration(double t, double df) { return 0.5 + testing::t_density_integral(t, df); }
 
 TEST(StatsStudentT, CdfOfOneToFourDfIsTheClosedForm) {
   for (double t : {-40.0, -5.0, -2.0, -0.3, 0.0, 0.3, 1.0, 2.5, 12.0}) {
