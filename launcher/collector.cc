@@ -168,6 +168,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
   summary.report_age_ms = percentiles(samples_["report_age_ms"]);
   summary.report_age_slots = percentiles(samples_["report_age_slots"]);
   summary.policy_lag_slots = percentiles(samples_["policy_lag_slots"]);
+  if (options_.mode == "swarm") summary.planner_us = percentiles(samples_["planner_us"]);
   for (const auto& [name, values] : samples_) {
     if (!name.starts_with(kHopLatencyPrefix)) continue;
     if (auto p = percentiles(values))

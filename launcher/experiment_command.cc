@@ -24,7 +24,7 @@ struct Args {
   std::string name;
   std::optional<int> seeds;
   bool quick = false;
-  int jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::optional<int> jobs;  // empty: the experiment's `jobs`, else the cores
   std::string out;
   bool tables_only = false;
 };
@@ -48,7 +48,7 @@ std::vector<ExperimentSpec> selected(const Args& a) {
 std::vector<double> estimates(const ExperimentSpec& spec, const std::vector<ExperimentRun>& runs) {
   std::vector<double> out;
   for (const auto& run : runs) {
-    out.push_back(estimated_run_seconds(resolve_run_config(spec, run), run.episodes));
+    out.push_back(estimated_run_seconds(resolve_run_config(spec, run), run.episodes, run.command));
   }
   return out;
 }
@@ -70,13 +70,19 @@ void add_selection_options(CLI::App& cmd, Args& a, bool with_name) {
   cmd.add_flag("--quick", a.quick, "the smoke version: the file's `quick` overrides");
 }
 
+int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+// Runs at a time: --jobs, else the experiment's `jobs`, else the cores.
+int jobs_for(const ExperimentSpec& spec, const Args& a) {
+  return a.jobs.value_or(spec.jobs.value_or(cores()));
+}
+
 int list(const Args& a) {
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
   for (const ExperimentSpec& spec : load_experiments(a.dir)) {
     const auto runs = expand(spec, {a.seeds, a.quick}, "out");
     double serial = 0;
     for (double s : estimates(spec, runs)) serial += s;
-    const int jobs = std::min(cores, static_cast<int>(runs.size()));
+    const int jobs = std::min(jobs_for(spec, a), static_cast<int>(runs.size()));
     std::cout << fmt::format("{}  {} runs  est. {} on {} jobs ({} serial)  {}\n", spec.name,
                              runs.size(), duration(serial / jobs), jobs, duration(serial),
                              spec.description);
@@ -88,7 +94,7 @@ int plan(const Args& a) {
   for (const ExperimentSpec& spec : selected(a)) {
     const auto runs = expand(spec, {a.seeds, a.quick}, a.out);
     estimates(spec, runs);  // validates every run's configuration
-    for (const auto& run : runs) std::cout << shell_command("skyweave", sim_arguments(run)) << "\n";
+    for (const auto& run : runs) std::cout << shell_command("skyweave", run_arguments(run)) << "\n";
   }
   return 0;
 }
@@ -105,8 +111,8 @@ int run(const Args& a) {
     estimate_lists.push_back(estimates(spec, run_lists.back()));
   }
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    const ExperimentOutcome outcome =
-        run_experiment(specs[i].name, run_lists[i], estimate_lists[i], {a.jobs, program});
+    const ExperimentOutcome outcome = run_experiment(specs[i].name, run_lists[i], estimate_lists[i],
+                                                     {jobs_for(specs[i], a), program});
     if (outcome != ExperimentOutcome::kAllFinished) all_finished = false;
     if (outcome == ExperimentOutcome::kInterrupted) break;
     // A failed run leaves the others drawn; its figure says how many runs it rests on.
@@ -131,7 +137,8 @@ int draw(const Args& a) {
 void add_experiment(CLI::App& app, Commands& commands) {
   CLI::App* experiment = app.add_subcommand(
       "experiment",
-      "the studies of experiments/NAME.yaml: each a list of variants x seeds run by skyweave sim");
+      "the studies of experiments/NAME.yaml: each a list of variants x seeds, run by skyweave sim "
+      "or swarm");
   experiment->require_subcommand(1);
 
   auto list_args = std::make_shared<Args>();
@@ -142,7 +149,8 @@ void add_experiment(CLI::App& app, Commands& commands) {
 
   auto plan_args = std::make_shared<Args>();
   CLI::App* plan_cmd = experiment->add_subcommand(
-      "plan", "print each run as one `skyweave sim` command line (for GNU parallel, job arrays)");
+      "plan",
+      "print each run as one `skyweave sim` (or swarm) command line (GNU parallel, job arrays)");
   add_selection_options(*plan_cmd, *plan_args, true);
   plan_cmd->add_option("--out", plan_args->out, "output folder: runs go to OUT/NAME/VARIANT-sSEED")
       ->required();
@@ -154,7 +162,9 @@ void add_experiment(CLI::App& app, Commands& commands) {
   add_selection_options(*run_cmd, *run_args, true);
   run_cmd->add_option("--out", run_args->out, "output folder: runs go to OUT/NAME/VARIANT-sSEED")
       ->required();
-  run_cmd->add_option("--jobs", run_args->jobs, "sims at a time (default: the cores)")
+  run_cmd
+      ->add_option("--jobs", run_args->jobs,
+                   "runs at a time (default: the experiment's `jobs`, else the cores)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--tables-only", run_args->tables_only,
                     "draw the tables and report.md, no pictures (no Python)");

@@ -52,10 +52,17 @@ double sim_slots_per_second(Algo algo) {
   return 650.0;
 }
 
-double estimated_run_seconds(const Config& config, int episodes) {
+double estimated_run_seconds(const Config& config, int episodes, RunCommand command) {
   const EpisodeSchedule schedule(episodes, config.learn);
-  return static_cast<double>(schedule.total()) * config.scenario.episode_slots /
-         sim_slots_per_second(config.learn.algo);
+  const double slots = static_cast<double>(schedule.total()) * config.scenario.episode_slots;
+  const double sim = slots / sim_slots_per_second(config.learn.algo);
+  if (command == RunCommand::kSim) return sim;  // sim's realtime clock is virtual
+  // Measured on the same VM: a bo_maddpg swarm (N = 3, lockstep) steps at 0.62 of the sim's pace;
+  // N + 3 processes discover each other in 3-6 s.
+  const double startup = 3.0 + 0.1 * config.scenario.uavs.count;
+  const double paced =
+      config.clock.mode == ClockMode::kRealtime ? slots * config.clock.slot_ms / 1000.0 : 0.0;
+  return startup + std::max(sim / 0.62, paced);
 }
 
 namespace {
@@ -163,7 +170,7 @@ ExperimentOutcome run_experiment(const std::string& name, const std::vector<Expe
       const std::string log = (log_dir / (run.id + ".log")).string();
       std::filesystem::remove(log);
       std::vector<std::string> argv{options.program};
-      for (auto& a : sim_arguments(run)) argv.push_back(a);
+      for (auto& a : run_arguments(run)) argv.push_back(a);
       auto child = std::make_unique<Supervisor>(std::vector<ChildSpec>{{run.id, argv, {}, log}});
       child->start();
       running.push_back({todo[next], std::move(child), std::chrono::steady_clock::now()});

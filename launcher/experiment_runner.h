@@ -1,6 +1,6 @@
-// Running an experiment's run list (`skyweave experiment run`): J child `skyweave sim` processes
-// at a time, skipping the runs already finished in the output folder, with progress on stderr;
-// and the estimate of a run's wall time that `skyweave experiment list` prints.
+// Running an experiment's run list (`skyweave experiment run`): J child `skyweave sim` (or `swarm`)
+// processes at a time, skipping the runs already finished in the output folder, with progress on
+// stderr; and the estimate of a run's wall time that `skyweave experiment list` prints.
 #pragma once
 
 #include <filesystem>
@@ -21,8 +21,11 @@ Config resolve_run_config(const ExperimentSpec& spec, const ExperimentRun& run);
 double sim_slots_per_second(Algo algo);
 
 // Estimated wall time of one run alone: (training + evaluation episodes) x episode.slots /
-// sim_slots_per_second. An upper bound on the slots: an episode that completes ends early.
-double estimated_run_seconds(const Config& config, int episodes);
+// sim_slots_per_second, for a swarm at the lockstep swarm's measured share of the sim's pace plus
+// its start-up, and a realtime swarm no faster than its clock (clock.slot_ms per slot). An upper
+// bound on the slots: an episode that completes ends early.
+double estimated_run_seconds(const Config& config, int episodes,
+                             RunCommand command = RunCommand::kSim);
 
 // A run directory is finished when its summary.json has no `error` and counts as many episodes
 // as its run.json (both written whole, summary.json last, when the sim ends) and as `episodes`;

@@ -166,7 +166,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
   }
   r.only_keys(root, "",
               {"description", "config", "set", "episodes", "eval_every", "eval_episodes", "seeds",
-               "quick", "runs", "figures", "grid"});
+               "quick", "runs", "figures", "grid", "jobs"});
   if (!root["description"]) r.fail(root, "description", "missing (a one-line description)");
   spec.description = r.string(root["description"], "description");
   if (spec.description.empty() || spec.description.find('\n') != std::string::npos) {
@@ -183,6 +183,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
   if (root["eval_episodes"])
     spec.eval_episodes = r.integer(root["eval_episodes"], "eval_episodes", 1);
   if (root["seeds"]) spec.seeds = r.integer(root["seeds"], "seeds", 1);
+  if (root["jobs"]) spec.jobs = r.integer(root["jobs"], "jobs", 1);
 
   if (const YAML::Node q = root["quick"]) {
     if (!q.IsMap()) r.fail(q, "quick", "must be a map");
@@ -219,7 +220,7 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
     const YAML::Node v = runs[i];
     const std::string key = "runs[" + std::to_string(i) + "]";
     if (!v.IsMap()) r.fail(v, key, "must be a map with a name");
-    r.only_keys(v, key + ".", {"name", "algo", "policy", "set"});
+    r.only_keys(v, key + ".", {"name", "command", "algo", "policy", "episodes", "set"});
     if (!v["name"]) r.fail(v, key + ".name", "missing");
     ExperimentVariant variant;
     variant.name = r.string(v["name"], key + ".name");
@@ -230,6 +231,15 @@ ExperimentSpec parse_experiment(const std::string& yaml_text, const std::string&
     if (!names.insert(variant.name).second) {
       r.fail(v["name"], key + ".name", "'" + variant.name + "' is used by an earlier run");
     }
+    if (v["command"]) {
+      const std::string c = r.string(v["command"], key + ".command");
+      if (c == "swarm") {
+        variant.command = RunCommand::kSwarm;
+      } else if (c != "sim") {
+        r.fail(v["command"], key + ".command", "unknown command '" + c + "' (allowed: sim, swarm)");
+      }
+    }
+    if (v["episodes"]) variant.episodes = r.integer(v["episodes"], key + ".episodes", 1);
     if (v["algo"]) variant.algo = r.string(v["algo"], key + ".algo");
     if (v["policy"]) {
       variant.policy = r.string(v["policy"], key + ".policy");
@@ -303,6 +313,7 @@ std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOption
       ExperimentRun run;
       run.id = v.name + "-s" + std::to_string(seed);
       run.variant = v.name;
+      run.command = v.command;
       run.seed = static_cast<std::uint64_t>(seed);
       run.config = spec.config;
       run.sets = spec.sets;
@@ -310,7 +321,7 @@ std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOption
       run.sets.insert(run.sets.end(), v.sets.begin(), v.sets.end());
       run.algo = v.algo;
       run.policy = v.policy;
-      run.episodes = q.episodes.value_or(spec.episodes);
+      run.episodes = q.episodes.value_or(v.episodes.value_or(spec.episodes));
       run.eval_every = q.eval_every ? q.eval_every : spec.eval_every;
       run.eval_episodes = q.eval_episodes ? q.eval_episodes : spec.eval_episodes;
       run.out = out / spec.name / run.id;
@@ -320,8 +331,10 @@ std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOption
   return runs;
 }
 
-std::vector<std::string> sim_arguments(const ExperimentRun& run) {
-  std::vector<std::string> a{"sim"};
+const char* command_name(RunCommand c) { return c == RunCommand::kSwarm ? "swarm" : "sim"; }
+
+std::vector<std::string> run_arguments(const ExperimentRun& run) {
+  std::vector<std::string> a{command_name(run.command)};
   if (!run.config.empty()) a.insert(a.end(), {"--config", run.config});
   for (const auto& s : run.sets) a.insert(a.end(), {"--set", s});
   if (run.algo) a.insert(a.end(), {"--algo", *run.algo});

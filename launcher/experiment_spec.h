@@ -5,7 +5,9 @@
 //   description: one line            episodes: 60        seeds: 5 (default)
 //   config: ../configs/paper.yaml    eval_every: 5       eval_episodes: 1
 //   set: [KEY=VALUE, ...]            quick: {episodes, seeds, eval_every, eval_episodes, set, grid}
+//   jobs: 5                          runs at a time unless --jobs says (default: the cores)
 //   runs: [{name: bo_maddpg, algo: bo_maddpg, set: [...]}, {name: n, policy: nearest_gu}, ...]
+//         a run entry may also give `command: swarm` (default sim) and its own `episodes`
 //   figures: [fig5_convergence, ...]  (launcher/figures/figures.h: the tables and claims drawn)
 //   grid: {KEY: [V1, V2, ...], ...}   every run entry crossed with every combination: the variant
 //                                     NAME-V1-..., its set + KEY=V (the first key varying slowest)
@@ -22,8 +24,15 @@
 
 namespace skyweave {
 
+// The launcher command a run is: `skyweave sim` (one process) or `skyweave swarm` (one process
+// per role over Fast DDS; with clock.mode realtime the study of what real processes add).
+enum class RunCommand { kSim, kSwarm };
+const char* command_name(RunCommand c);
+
 struct ExperimentVariant {
   std::string name;
+  RunCommand command = RunCommand::kSim;
+  std::optional<int> episodes;        // the entry's own training episodes (quick's win over it)
   std::optional<std::string> algo;    // learn.algo (--algo)
   std::optional<std::string> policy;  // a scripted policy (--policy), e.g. nearest_gu
   std::vector<std::string> sets;      // KEY=VALUE, applied after the experiment's
@@ -53,12 +62,16 @@ struct ExperimentSpec {
   ExperimentQuick quick;
   std::vector<ExperimentVariant> variants;
   std::vector<std::string> figures;  // drawn by `skyweave experiment draw` (and after `run`)
+  // Runs at a time when --jobs is not given: a realtime experiment's runs wait on the clock, not
+  // on the CPU, so more of them than the cores fit.
+  std::optional<int> jobs;
 };
 
-// One `skyweave sim` of an experiment.
+// One `skyweave sim` (or `swarm`) of an experiment.
 struct ExperimentRun {
   std::string id;  // VARIANT-sSEED
   std::string variant;
+  RunCommand command = RunCommand::kSim;
   std::uint64_t seed = 1;
   std::string config;  // empty: the defaults
   std::vector<std::string> sets;
@@ -95,9 +108,9 @@ const std::vector<ExperimentVariant>& variants_of(const ExperimentSpec& spec, bo
 std::vector<ExperimentRun> expand(const ExperimentSpec& spec, const ExpandOptions& options,
                                   const std::filesystem::path& out);
 
-// The arguments of `skyweave` for the run: sim [--config C] [--set KV]... [--algo A]
+// The arguments of `skyweave` for the run: sim|swarm [--config C] [--set KV]... [--algo A]
 // [--policy P] --episodes N [--eval-every K] [--eval-episodes E] --seed S --out DIR.
-std::vector<std::string> sim_arguments(const ExperimentRun& run);
+std::vector<std::string> run_arguments(const ExperimentRun& run);
 
 // `program` and `args` as one POSIX shell command line, quoting what needs it.
 std::string shell_command(const std::string& program, const std::vector<std::string>& args);

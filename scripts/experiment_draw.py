@@ -288,9 +288,64 @@ def regime_map(root):
     save(fig, root, "regime_map")
 
 
+
+def against(ax, rows, x, group, scale=1.0):
+    """Per value of `group`, the mean against `x` with its interval as error bars."""
+    for k, (name, g) in enumerate(by(rows, group).items()):
+        xs = [number(r, x) for r in g]
+        mean = [number(r, "mean") * scale for r in g]
+        err = [[m - number(r, "low") * scale for m, r in zip(mean, g)],
+               [number(r, "high") * scale - m for m, r in zip(mean, g)]]
+        ax.errorbar(xs, mean, yerr=err, marker="o", capsize=3, color=COLOURS[k % len(COLOURS)],
+                    label=f"{name} (n={g[0]['n']})")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+
+
+def latency_study(root):
+    reward, curves, completion = (read_table(root, "latency_reward.csv"),
+                                  read_table(root, "latency_curves.csv"),
+                                  read_table(root, "latency_completion.csv"))
+    fig, axes = figure(3)
+    bands(axes[0], [r for r in curves if r["variant"].startswith("swarm")], "episode")
+    panel(axes[0], "(a) BO-MADDPG evaluation reward, swarm", "training episodes", "reward")
+    against(axes[1], reward, "u2b_ms", "command")
+    panel(axes[1], "(b) BO-MADDPG final reward", "u2b report latency (ms)", "reward")
+    against(axes[2], completion, "u2b_ms", "command")
+    panel(axes[2], "(c) EDA-NF completion (T + 1 if not)", "u2b report latency (ms)", "slot")
+    for ax in axes[1:]:
+        ax.set_xscale("symlog", linthresh=50)
+    save(fig, root, "latency_study")
+
+
+def swarm_overhead(root):
+    topics, summary = read_table(root, "overhead_topics.csv"), read_table(root, "overhead.csv")
+    fig, axes = figure(2)
+    learning = [r for r in topics if r["algo"] == "bo_maddpg"]
+    for k, (topic, g) in enumerate(by(learning, "topic").items()):
+        axes[0].plot([number(r, "uavs") for r in g], [number(r, "bytes_per_slot") for r in g],
+                     marker="o", color=COLOURS[k % len(COLOURS)],
+                     label=topic.replace("skyweave/", ""))
+    axes[0].set_yscale("log")
+    axes[0].legend(fontsize=7)
+    axes[0].grid(alpha=0.3)
+    panel(axes[0], "(a) BO-MADDPG bytes written per slot, by topic", "UAVs N", "bytes / slot")
+    for k, (algo, g) in enumerate(by(summary, "algo").items()):
+        xs = [number(r, "uavs") for r in g]
+        colour = COLOURS[k % len(COLOURS)]
+        axes[1].plot(xs, [number(r, "planner_us_p50") for r in g], marker="o", color=colour,
+                     label=f"{algo} p50")
+        axes[1].plot(xs, [number(r, "planner_us_p99") for r in g], marker="x", linestyle="--",
+                     color=colour, label=f"{algo} p99")
+    axes[1].legend(fontsize=7)
+    axes[1].grid(alpha=0.3)
+    panel(axes[1], "(b) a UAV's decision per slot (wall time)", "UAVs N", "µs")
+    save(fig, root, "swarm_overhead")
+
+
 FIGURES = {f.__name__: f for f in (fig3_trajectories, fig4_sensed, fig5_convergence,
                                    fig6_formation, fig7_costs, fig8_strategies, fig9_completion,
-                                   regime_map)}
+                                   regime_map, latency_study, swarm_overhead)}
 
 
 def main(argv):

@@ -77,6 +77,7 @@ void UavRole::maybe_finish(Port& out) {
   if (!run_ended_ || transition_) return;
   msg::Metrics final = final_metrics(run_id_, name(), rejects_);
   if (versions_) add_sample(final, "policy_lag_slots", policy_lag_slots_);
+  add_sample(final, "planner_us", planner_us_);
   add_traffic(final, out.traffic());
   out.publish(final);
   finished_ = true;
@@ -188,7 +189,10 @@ void UavRole::try_act(Port& out) {
   const std::span<const msg::Proposal> peers =
       needs_.peers ? proposals_.complete(p.slot) : std::span<const msg::Proposal>{};
   if (needs_.peers && peers.empty()) return;  // a peer's proposal is still out
-  send_action(p, planner_->act(view(p), peers, policy()), out);
+  const TimeNs start = out.now();
+  const PlannedAction action = planner_->act(view(p), peers, policy());
+  planner_us_.push_back(static_cast<double>(p.plan_ns + out.now() - start) / 1e3);
+  send_action(p, action, out);
   proposals_.forget_through(p.slot);
   pending_.reset();
 }
@@ -199,7 +203,9 @@ SlotView UavRole::view(const Pending& p) const {
 
 void UavRole::plan(Pending& p, Port& out) {
   p.planned = true;
+  const TimeNs start = out.now();
   std::optional<msg::Proposal> mine = planner_->plan(view(p), policy());
+  p.plan_ns = out.now() - start;
   if (!mine) return;
   mine->run_id() = run_id_;
   mine->episode(p.slot.episode);

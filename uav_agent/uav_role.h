@@ -60,6 +60,7 @@ class UavRole final : public Role {
     std::vector<float> features;
     bool planned = false;
     std::optional<msg::Status> status;  // held back until the action (a planner that picks the hop)
+    TimeNs plan_ns = 0;                 // what plan() took, by the port's clock
   };
   // The last action of a training episode, waiting for the next observation to complete it.
   struct Transition {
@@ -110,6 +111,10 @@ class UavRole final : public Role {
   std::uint64_t train_slot_ = 0;            // g of the current training slot
   std::uint64_t episode_start_ = 0;         // g at the start of the current training episode
   std::vector<double> policy_lag_slots_;    // per training action: g minus the policy's sync point
+  // Per action, what the planner's plan() and act() took (the UAV's local decision cost: for
+  // BO-MADDPG the BO estimate, the actor and two critic scores), by the port's clock: wall time
+  // over DDS, nothing in sim's virtual clock.
+  std::vector<double> planner_us_;
   std::optional<Pending> pending_;
   std::optional<Transition> transition_;
   PeerProposals proposals_;

@@ -75,6 +75,7 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["maddpg_updates"] = run.maddpg_updates;
   j["transitions_skipped"] = run.transitions_skipped;
   j["policy_lag_slots"] = to_json(run.policy_lag_slots);
+  j["planner_us"] = to_json(run.planner_us);
   j["cpu_us_per_slot"] =
       run.cpu_us_per_slot ? nlohmann::json(*run.cpu_us_per_slot) : nlohmann::json(nullptr);
   if (run.error) j["error"] = *run.error;

@@ -46,6 +46,9 @@ struct RunSummary {
   std::uint64_t maddpg_updates = 0;
   std::uint64_t transitions_skipped = 0;
   std::optional<Percentiles> policy_lag_slots;
+  // Per UAV action, the wall time of its planner's decision (the BO estimate, actor and critic
+  // scores of BO-MADDPG) in µs, over the UAVs (null in `sim`, whose clock is virtual).
+  std::optional<Percentiles> planner_us;
   // CPU time of the role processes (env, bs, uavs; not the launcher) from the start of the run to
   // their final metrics, per slot: what the distribution costs the machine (null in `sim`).
   std::optional<double> cpu_us_per_slot;

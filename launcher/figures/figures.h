@@ -17,7 +17,9 @@
   X(fig7_costs)             \
   X(fig8_strategies)        \
   X(fig9_completion)        \
-  X(regime_map)
+  X(regime_map)             \
+  X(latency_study)          \
+  X(swarm_overhead)
 
 namespace skyweave {
 

@@ -165,5 +165,18 @@ TEST(ExperimentRunState, FinishedNeedsASummaryWithoutErrorAndTheRunsEpisodes) {
   EXPECT_EQ(run_state(dir, 3), RunState::kPartial);
 }
 
+TEST(ExperimentEstimate, ARealtimeSwarmTakesAtLeastItsClockAndASimDoesNot) {
+  // 2 episodes of 100 slots, no evaluation, nothing learns (50,000 sim slots/s).
+  const Config c = parse_config(
+      "{}", "<test>",
+      {"episode.slots=100", "learn.eval_every=0", "clock.mode=realtime", "clock.slot_ms=100"});
+  EXPECT_NEAR(estimated_run_seconds(c, 2, RunCommand::kSim), 200.0 / 50000.0, 1e-12);
+  // 200 slots x 0.1 s, and the start-up of 3 UAVs: 3 + 0.1 x 3 s.
+  EXPECT_NEAR(estimated_run_seconds(c, 2, RunCommand::kSwarm), 20.0 + 3.3, 1e-9);
+  // Lockstep: the sim's pace over 0.62, no clock to wait for.
+  const Config l = parse_config("{}", "<test>", {"episode.slots=100", "learn.eval_every=0"});
+  EXPECT_NEAR(estimated_run_seconds(l, 2, RunCommand::kSwarm), 3.3 + 200.0 / 50000.0 / 0.62, 1e-9);
+}
+
 }  // namespace
 }  // namespace skyweave

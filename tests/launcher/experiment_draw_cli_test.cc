@@ -40,6 +40,9 @@ const std::map<std::string, std::vector<std::string>> kTables = {
      {"fig8_reward.csv", "fig8_max_buffer.csv", "fig8_metrics.csv", "claims.csv"}},
     {"fig9_completion", {"fig9_completion.csv", "fig9_remaining.csv", "claims.csv"}},
     {"regime_sweep", {"regime_completion.csv", "regime_eda_vs_non_coop.csv"}},
+    {"latency_study",
+     {"latency_reward.csv", "latency_curves.csv", "latency_completion.csv", "latency_tests.csv"}},
+    {"swarm_overhead", {"overhead_topics.csv", "overhead.csv"}},
 };
 const std::map<std::string, std::vector<std::string>> kPictures = {
     {"fig3_trajectories", {"fig3_trajectories", "fig4_sensed"}},
@@ -49,6 +52,8 @@ const std::map<std::string, std::vector<std::string>> kPictures = {
     {"fig8_bs_reward", {"fig8_strategies"}},
     {"fig9_completion", {"fig9_completion"}},
     {"regime_sweep", {"regime_map"}},
+    {"latency_study", {"latency_study"}},
+    {"swarm_overhead", {"swarm_overhead"}},
 };
 
 bool matplotlib() {
@@ -103,6 +108,27 @@ TEST(ExperimentDraw, EveryQuickExperimentDrawsItsTablesClaimsAndPictures) {
       const std::string png = read_file(root / "figures" / (picture + ".png"));
       EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << picture;
     }
+  }
+  // Per stepped slot, every UAV writes one action and the env one slot start: the per-slot
+  // division of the swarm's topic counts, whatever N.
+  const RunTable topics = RunTable::read(out / "swarm_overhead" / "tables" / "overhead_topics.csv");
+  int checked = 0;
+  for (std::size_t i = 0; i < topics.rows(); ++i) {
+    const std::string& topic = topics.text(i, "topic");
+    if (topic == "skyweave/action") {
+      EXPECT_DOUBLE_EQ(topics.number(i, "messages_per_slot"), topics.number(i, "uavs"));
+      ++checked;
+    }
+    if (topic == "skyweave/slot") {
+      EXPECT_DOUBLE_EQ(topics.number(i, "messages_per_slot"), 1.0);
+    }
+  }
+  EXPECT_GT(checked, 0);
+  // The swarm measured its UAVs' decisions in wall time (sim's virtual clock cannot).
+  const RunTable overhead = RunTable::read(out / "swarm_overhead" / "tables" / "overhead.csv");
+  ASSERT_GT(overhead.rows(), 0u);
+  for (std::size_t i = 0; i < overhead.rows(); ++i) {
+    EXPECT_GT(overhead.number(i, "planner_us_p50"), 0);
   }
   for (const std::string claim : {"C1", "C2 (learning reward)", "C2 (completion)",
                                   "C2 (gap grows with the workload)", "C3"}) {

@@ -102,12 +102,32 @@ TEST(ExperimentSpec, QuickOverridesEpisodesAndSeedsAndAppliesItsSetBeforeTheVari
   EXPECT_EQ(expand(parse(kTwoVariants), {.seeds = 1, .quick = true}, "out").size(), 2u);
 }
 
-TEST(ExperimentSpec, SimArgumentsAreTheRunsCommandLine) {
+TEST(ExperimentSpec, RunArgumentsAreTheRunsCommandLine) {
   const auto runs = expand(parse(kTwoVariants), {}, "out");
-  EXPECT_EQ(shell_command("skyweave", sim_arguments(runs[1])),
+  EXPECT_EQ(shell_command("skyweave", run_arguments(runs[1])),
             "skyweave sim --config configs/paper.yaml --set episode.slots=100 --set "
             "formation.strategy=buffer --algo layered --episodes 30 --eval-every 5 "
             "--eval-episodes 2 --seed 1 --out out/study/layered_buffer-s1");
+}
+
+TEST(ExperimentSpec, ARunEntryMayBeASwarmWithItsOwnEpisodesThatQuickOverrides) {
+  const ExperimentSpec s = parse(
+      "description: d\nepisodes: 20\njobs: 5\nquick: {episodes: 1}\nruns:\n"
+      "  - {name: real, command: swarm, policy: nearest_gu, episodes: 3}\n"
+      "  - {name: one, command: sim}\n");
+  EXPECT_EQ(s.jobs, 5);
+  const auto runs = expand(s, {.seeds = 1}, "out");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].command, RunCommand::kSwarm);
+  EXPECT_EQ(runs[0].episodes, 3);
+  EXPECT_EQ(runs[1].command, RunCommand::kSim);
+  EXPECT_EQ(runs[1].episodes, 20);
+  EXPECT_EQ(shell_command("skyweave", run_arguments(runs[0])),
+            "skyweave swarm --policy nearest_gu --episodes 3 --seed 1 --out out/study/real-s1");
+  EXPECT_EQ(expand(s, {.seeds = 1, .quick = true}, "out")[0].episodes, 1);
+  EXPECT_EQ(error_of("description: d\nepisodes: 2\nruns: [{name: a, command: launch}]\n"),
+            "experiment error: experiments/study.yaml:3: runs[0].command: unknown command "
+            "'launch' (allowed: sim, swarm)");
 }
 
 TEST(ExperimentSpec, ShellCommandQuotesWhatTheShellWouldInterpret) {
@@ -116,13 +136,13 @@ TEST(ExperimentSpec, ShellCommandQuotesWhatTheShellWouldInterpret) {
 }
 
 TEST(ExperimentSpec, UnknownKeyNamesTheFileTheLineAndTheKey) {
-  EXPECT_EQ(
-      error_of("description: d\nepisodes: 2\nsedes: 3\nruns: [{name: a}]\n"),
-      "experiment error: experiments/study.yaml:3: sedes: unknown key (allowed: config, "
-      "description, episodes, eval_episodes, eval_every, figures, grid, quick, runs, seeds, set)");
+  EXPECT_EQ(error_of("description: d\nepisodes: 2\nsedes: 3\nruns: [{name: a}]\n"),
+            "experiment error: experiments/study.yaml:3: sedes: unknown key (allowed: config, "
+            "description, episodes, eval_episodes, eval_every, figures, grid, jobs, quick, runs, "
+            "seeds, set)");
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nruns:\n  - name: a\n    algorithm: bo\n"),
             "experiment error: experiments/study.yaml:5: runs[0].algorithm: unknown key "
-            "(allowed: algo, name, policy, set)");
+            "(allowed: algo, command, episodes, name, policy, set)");
 }
 
 TEST(ExperimentSpec, BadValuesNameTheKey) {
@@ -195,7 +215,8 @@ TEST(ExperimentSpec, FiguresAreNamesOfTheFigureRegistry) {
   EXPECT_EQ(error_of("description: d\nepisodes: 2\nfigures: [fig5]\nruns: [{name: a}]\n"),
             "experiment error: experiments/study.yaml:3: figures[0]: unknown figure 'fig5' "
             "(allowed: fig3_trajectories, fig4_sensed, fig5_convergence, fig6_formation, "
-            "fig7_costs, fig8_strategies, fig9_completion, regime_map)");
+            "fig7_costs, fig8_strategies, fig9_completion, regime_map, latency_study, "
+            "swarm_overhead)");
 }
 
 }  // namespace
