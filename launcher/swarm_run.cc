@@ -15,6 +15,7 @@
 #include "common/io/run_directory.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/dds/hub_discovery.h"
+#include "common/transport/dds/profiles.h"
 #include "common/transport/dds/shm_cleanup.h"
 #include "common/transport/topology.h"
 #include "launcher/collect_run.h"
@@ -34,10 +35,12 @@ std::string make_run_id() {
 }
 
 // dds.discovery auto: every process of this swarm is on this host, so hub discovery (N instead of
-// N^2 participant pairs) unless the transport has no UDP or a discovery server was asked for.
-std::string pick_discovery(const DdsConfig& dds) {
+// N^2 participant pairs) unless the transport has no UDP, a discovery server was asked for, or
+// the XML profile has a discovery of its own (a server's client, say), which hubs would replace.
+std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& profile) {
   if (dds.discovery != "auto") return dds.discovery;
-  return dds.transport == "shm" || !dds.discovery_server.empty() ? "simple" : "hubs";
+  if (dds.transport == "shm" || !dds.discovery_server.empty() || !profile.simple) return "simple";
+  return dds.transport == "default" && !profile.udpv4 ? "simple" : "hubs";
 }
 
 // dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
@@ -69,10 +72,16 @@ std::string program_dir() {
   return std::filesystem::canonical("/proc/self/exe").parent_path().string();
 }
 
-void run_swarm(const Config& base, const SwarmOptions& options) {
+void run_swarm(const Config& base, const SwarmOptions& given) {
+  SwarmOptions options = given;
+  // The children are told the same file whatever their working directory.
+  if (!options.dds_profile.empty())
+    options.dds_profile = std::filesystem::absolute(options.dds_profile).string();
+  // Also reads FASTRTPS_DEFAULT_PROFILES_FILE: a bad file stops the run before any child starts.
+  const dds::ProfileDiscovery profile = dds::default_profile_discovery(options.dds_profile);
   Config config = base;
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
-  config.dds.discovery = pick_discovery(base.dds);
+  config.dds.discovery = pick_discovery(base.dds, profile);
   config.dds.domain = pick_domain(base, run_id, config.dds.discovery);
   const int n = config.scenario.uavs.count;
 

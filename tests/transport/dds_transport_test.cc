@@ -296,8 +296,8 @@ TEST(DdsSession, LargePolicyArrivesOverUdp) {
   std::mutex mutex;
   std::condition_variable arrived;
   std::optional<msg::Policy> got;
-  dds::DdsSession bs(config, "", "skyweave test bs", "");
-  dds::DdsSession uav(config, "", "skyweave test uav", "");
+  dds::DdsSession bs(config, "", {"test", "bs"});
+  dds::DdsSession uav(config, "", {"test", "uav 1"});
   const int out = bs.add_writer(Topic::kPolicy, topic_name(Topic::kPolicy));
   uav.add_reader(Topic::kPolicy, topic_name(Topic::kPolicy), [&](Message&& m) {
     std::lock_guard lock(mutex);
@@ -333,10 +333,11 @@ TEST(DdsOutlets, AnObservationReachesOnlyItsAddressee) {
   std::condition_variable arrived;
   std::vector<std::vector<int>> got(3);  // per reading UAV: the addressees of what it took
   std::vector<int> markers(3, 0);
-  dds::DdsSession env(config, "", "skyweave test env", "");
+  dds::DdsSession env(config, "", {"test", "env"});
   std::vector<std::unique_ptr<dds::DdsSession>> uavs;
   for (int id = 1; id <= 2; ++id) {
-    uavs.push_back(std::make_unique<dds::DdsSession>(config, "", "skyweave test uav", ""));
+    uavs.push_back(std::make_unique<dds::DdsSession>(
+        config, "", dds::ParticipantIdentity{"test", uav_name(id)}));
     uavs.back()->add_reader(
         Topic::kObservation, topic_name(Topic::kObservation),
         [&, id](Message&& m) {

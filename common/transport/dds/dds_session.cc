@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/transport/dds/profiles.h"
 #include "common/transport/dds/qos.h"
 #include "common/transport/dds/type_table.h"
 #include "common/util/reservoir.h"
@@ -134,6 +135,8 @@ struct DdsSession::Impl {
                               Qos qos, Create create, const char* what) {
     auto [it, fresh] = made.try_emplace(partition, nullptr);
     if (!fresh) return it->second;
+    // The run's partition replaces any a publisher or subscriber profile names.
+    qos.partition().clear();
     if (!partition.empty()) qos.partition().push_back(partition.c_str());
     it->second = create(qos);
     if (it->second == nullptr) {
@@ -155,18 +158,14 @@ struct DdsSession::Impl {
 };
 
 DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
-                       const std::string& name, const std::string& user_data, const HubPeers* hubs)
+                       const ParticipantIdentity& who, const HubPeers* hubs)
     : impl_(std::make_unique<Impl>()) {
   impl_->dds = dds;
   for (int k = 0; k < kTopicCount; ++k) impl_->types[k].reset(make_type(static_cast<Topic>(k)));
 
+  fdds::DomainParticipantQos qos = default_participant_qos(profile_file);
+  apply_participant_qos(qos, dds, who, hubs);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  if (!profile_file.empty() &&
-      factory->load_XML_profiles_file(profile_file) != ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error("dds: cannot load the XML profiles file " + profile_file);
-  }
-  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
-  apply_participant_qos(qos, dds, name, user_data, hubs);
   impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(dds.domain), qos);
   if (impl_->participant == nullptr) {
     throw std::runtime_error("dds: cannot create a participant on domain " +

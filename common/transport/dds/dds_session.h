@@ -23,11 +23,12 @@ class DdsSession {
   using SampleHandler = std::function<void(Message&&)>;
   using EndpointId = int;
 
-  // Loads `profile_file` (if not empty) before creating the participant so that its default
-  // profiles apply; then applies `dds` and `hubs` (qos.h; nullptr: simple or server discovery).
-  // Throws std::runtime_error naming what failed.
-  DdsSession(const DdsConfig& dds, const std::string& profile_file, const std::string& name,
-             const std::string& user_data, const HubPeers* hubs = nullptr);
+  // Starts from the default participant profile of FASTRTPS_DEFAULT_PROFILES_FILE and
+  // `profile_file` (profiles.h; Fast DDS's defaults without one), then applies `dds`, `who` and
+  // `hubs` on top (qos.h apply_participant_qos; hubs nullptr: the profile's discovery or the
+  // server's). Throws std::runtime_error naming what failed (a bad profile names its file).
+  DdsSession(const DdsConfig& dds, const std::string& profile_file, const ParticipantIdentity& who,
+             const HubPeers* hubs = nullptr);
   ~DdsSession();
   DdsSession(const DdsSession&) = delete;
   DdsSession& operator=(const DdsSession&) = delete;

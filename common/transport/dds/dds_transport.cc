@@ -139,9 +139,8 @@ class Runner {
         topology_(with_ready(options.topology)),
         dispatcher_(role_, port_, stats_),  // port_ is used only once the role runs
         hubs_(hub_peers(topology_, options)),
-        session_(options.dds, options.profile_file,
-                 "skyweave " + options.run_id + " " + options.self,
-                 "run_id=" + options.run_id + ";self=" + options.self, hubs_ ? &*hubs_ : nullptr),
+        session_(options.dds, options.profile_file, {options.run_id, options.self},
+                 hubs_ ? &*hubs_ : nullptr),
         outlets_(session_, topology_, options_.self),
         delayed_([this](const Message& m) { outlets_.write(m); }),
         port_(session_, outlets_, delayed_, stats_, options_.self) {

@@ -10,8 +10,13 @@
 // right after it.
 //
 // Isolation of concurrent runs: the launcher gives each run its own domain; the run id is also in
-// the participant's name ("skyweave RUN SELF") and user data ("run_id=RUN;self=SELF"). Samples of
-// another run_id are still delivered to the role, which counts them as rejected (wrong_run).
+// the participant's user data ("run_id=RUN;self=SELF") and name ("skyweave RUN SELF", or
+// "NAME SELF" under an XML profile that names the participant NAME). Samples of another run_id
+// are still delivered to the role, which counts them as rejected (wrong_run).
+//
+// XML profiles: the participant starts from the default participant profile of
+// FASTRTPS_DEFAULT_PROFILES_FILE and `profile_file` (profiles.h); the run's domain, identity,
+// partitions, topic QoS, hub discovery or server and an explicit dds.transport go on top.
 //
 // Threads: Fast DDS listener threads only queue samples; the calling thread runs the role (the
 // only thread that ever calls it), and a timer thread writes samples held back by

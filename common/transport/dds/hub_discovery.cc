@@ -80,6 +80,9 @@ void apply_hub_discovery(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
   };
   wire.participant_id = hubs.participant_id;
   auto& builtin = wire.builtin;
+  // Hubs replace whatever discovery the XML profile set (a discovery server's client, say).
+  builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::SIMPLE;
+  builtin.discovery_config.m_DiscoveryServers.clear();
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficUnicastLocatorList.push_back(loopback(port_of(hubs.participant_id)));
   builtin.metatrafficMulticastLocatorList.clear();

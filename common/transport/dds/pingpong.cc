@@ -40,8 +40,8 @@ PingPongResult measure_pingpong(const DdsConfig& dds, int round_trips) {
   long last_pong = -1;
 
   // Declared in this order so the echo side (whose listener writes) goes first on the way out.
-  DdsSession pinger(dds, "", "skyweave pingpong pinger", "run_id=pingpong;self=pinger");
-  DdsSession echo(dds, "", "skyweave pingpong echo", "run_id=pingpong;self=echo");
+  DdsSession pinger(dds, "", {"pingpong", "pinger"});
+  DdsSession echo(dds, "", {"pingpong", "echo"});
   const int ping_out = pinger.add_writer(Topic::kSlot, ping_topic);
   const int pong_in = pinger.add_reader(Topic::kSlot, pong_topic, [&](Message&& m) {
     {

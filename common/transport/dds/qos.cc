@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/transport/dds/hub_discovery.h"
+#include "common/transport/dds/profiles.h"
 
 namespace skyweave::dds {
 
@@ -114,24 +115,27 @@ void apply_reliability_timing(fdds::DataWriterQos& qos) {
 
 bool data_sharing_allowed(const DdsConfig& dds) {
   // Data sharing is Fast DDS's own same-host path; with an explicit transport it would bypass
-  // the transport that was asked for (and measured).
+  // the transport that was asked for (and measured). With `default` the XML profile's
+  // data_writer/data_reader profiles decide (Fast DDS's own default: automatic).
   return dds.transport == "default";
 }
 
 }  // namespace
 
 void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
-                           const std::string& name, const std::string& user_data,
-                           const HubPeers* hubs) {
-  qos.name(name);
+                           const ParticipantIdentity& who, const HubPeers* hubs) {
+  // A profile that names nothing leaves Fast DDS's own default name.
+  const std::string profile_name = qos.name().to_string();
+  qos.name(profile_name == fdds::PARTICIPANT_QOS_DEFAULT.name().to_string()
+               ? "skyweave " + who.run_id + " " + who.self
+               : profile_name + " " + who.self);
+  const std::string user_data = "run_id=" + who.run_id + ";self=" + who.self;
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
   // Every process's participant starts from the same unicast ports and moves on to the next free
   // ones; Fast DDS gives up after 100 tries, so the 101st process on a host had no port of its
   // own and never finished discovery (N = 128 stalled at exactly "100 of 130" matched). Enough for
   // every UAV the IDL allows, plus env, bs and launcher.
   qos.wire_protocol().builtin.mutation_tries = 4096;
-
-  if (hubs != nullptr) apply_hub_discovery(qos, dds, *hubs);
 
   auto& transport = qos.transport();
   if (dds.transport == "shm") {
@@ -148,17 +152,30 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
     throw std::runtime_error("dds.transport: '" + dds.transport +
                              "' is not one of default, shm, udp");
   }
+  const std::string no_udp = dds.transport == "shm"
+                                 ? "dds.transport shm has no UDP"
+                                 : "the default participant profile's transports (which "
+                                   "dds.transport default keeps) have no UDPv4";
+  if (hubs != nullptr) {
+    if (!has_udpv4(qos)) {
+      throw std::runtime_error("dds.discovery hubs announces over UDP loopback, but " + no_udp +
+                               ": set dds.transport udp or dds.discovery simple");
+    }
+    apply_hub_discovery(qos, dds, *hubs);
+  }
 
   if (!dds.discovery_server.empty()) {
-    if (dds.transport == "shm") {
-      throw std::runtime_error(
-          "dds.discovery_server needs UDP to reach the server: use dds.transport default or udp");
+    if (!has_udpv4(qos)) {
+      throw std::runtime_error("dds.discovery_server needs UDP to reach the server, but " + no_udp +
+                               ": set dds.transport udp");
     }
     auto& discovery = qos.wire_protocol().builtin.discovery_config;
     discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
     eprosima::fastdds::rtps::RemoteServerAttributes server;
     server.ReadguidPrefix(kDiscoveryServerPrefix);
     server.metatrafficUnicastLocatorList.push_back(server_locator(dds.discovery_server));
+    // The run's server replaces any the profile lists.
+    discovery.m_DiscoveryServers.clear();
     discovery.m_DiscoveryServers.push_back(server);
   }
 }

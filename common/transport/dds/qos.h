@@ -35,14 +35,22 @@ namespace skyweave::dds {
 // The GUID prefix of `fast-discovery-server -i 0`, which a `dds.discovery_server` must run as.
 inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
 
-// Transport (`dds.transport`) and discovery (`dds.discovery_server`), on top of whatever the
-// loaded XML profile made the default. `name` and `user_data` identify the run and the process
-// (docs/extending.md: identity for DDS Security; also shows up in Fast DDS monitor tools). Throws
-// std::runtime_error on a bad transport or server address. `hubs`: hub discovery
-// (hub_discovery.h); nullptr: simple or the server's.
+// Who a participant is. Its user data is "run_id=RUN;self=SELF"; its name "skyweave RUN SELF", or
+// "NAME SELF" when the default participant profile names the participant NAME: a name the user
+// chose shows in discovery, and the processes of a run still tell apart.
+struct ParticipantIdentity {
+  std::string run_id;
+  std::string self;
+};
+
+// The run's settings on top of `qos`, the default participant profile (profiles.h): identity
+// (name, user data), `dds.transport` unless `default` (which keeps the profile's transports),
+// hub discovery when `hubs` is given (nullptr: the profile's discovery, Fast DDS's simple one
+// unless it says otherwise), and `dds.discovery_server`. The domain is create_participant's.
+// Throws std::runtime_error on a bad transport or server address, or when hubs or a server would
+// need UDP and the transports have none.
 void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
-                           const std::string& name, const std::string& user_data,
-                           const HubPeers* hubs = nullptr);
+                           const ParticipantIdentity& who, const HubPeers* hubs = nullptr);
 
 // The topic kind decides the QoS, not the topic name (the ping-pong bench reuses slot's QoS).
 void apply_writer_qos(eprosima::fastdds::dds::DataWriterQos& qos, Topic kind, const DdsConfig& dds);

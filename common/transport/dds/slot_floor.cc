@@ -134,12 +134,12 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
   std::vector<double> took_us;
   double timed_s = 0;
   {
-    DdsSession env(dds, "", "skyweave floor env", "run_id=floor;self=env");
-    DdsSession bs(dds, "", "skyweave floor bs", "run_id=floor;self=bs");
+    DdsSession env(dds, "", {"floor", "env"});
+    DdsSession bs(dds, "", {"floor", "bs"});
     std::vector<std::unique_ptr<DdsSession>> uav;
     for (int i = 1; i <= uavs; ++i) {
-      uav.push_back(std::make_unique<DdsSession>(dds, "", "skyweave floor " + uav_name(i),
-                                                 "run_id=floor;self=" + uav_name(i)));
+      uav.push_back(
+          std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", uav_name(i)}));
     }
     EnvSide env_side(env, uavs, kWarmUp + slots);
     const int action_in = env.add_reader(Topic::kAction, kPrefix + "action", [&](Message&& m) {

@@ -1,0 +1,142 @@
+// apply_participant_qos: what of the run goes on top of a default participant profile and what
+// of the profile stays (docs/protocol.md "XML profiles"). The profile is built here by hand, so no
+// XML file enters the test process's Fast DDS.
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "common/transport/dds/qos.h"
+
+namespace skyweave {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
+using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
+
+const dds::ParticipantIdentity kUav2{"run-7", "uav 2"};
+
+std::string user_data(const fdds::DomainParticipantQos& qos) {
+  const auto& v = qos.user_data().data_vec();
+  return std::string(v.begin(), v.end());
+}
+
+// A profile's server: GUID prefix of server id 1 at 127.0.0.1:port.
+eprosima::fastdds::rtps::RemoteServerAttributes server_at(std::uint32_t port) {
+  eprosima::fastdds::rtps::RemoteServerAttributes server;
+  server.ReadguidPrefix("44.53.01.5f.45.50.52.4f.53.49.4d.41");
+  rtps::Locator_t l;
+  l.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(l, "127.0.0.1");
+  l.port = port;
+  server.metatrafficUnicastLocatorList.push_back(l);
+  return server;
+}
+
+TEST(ParticipantQos, WithoutAProfileNameTheRunNamesTheParticipant) {
+  fdds::DomainParticipantQos qos;  // Fast DDS's default name, "RTPSParticipant"
+  dds::apply_participant_qos(qos, DdsConfig{}, kUav2);
+  EXPECT_EQ(qos.name().to_string(), "skyweave run-7 uav 2");
+  EXPECT_EQ(user_data(qos), "run_id=run-7;self=uav 2");
+}
+
+TEST(ParticipantQos, AProfileNameComesFirstThenTheProcess) {
+  fdds::DomainParticipantQos qos;
+  qos.name("fleet-a");
+  qos.user_data().data_vec({'x'});
+  dds::apply_participant_qos(qos, DdsConfig{}, kUav2);
+  EXPECT_EQ(qos.name().to_string(), "fleet-a uav 2");
+  EXPECT_EQ(user_data(qos), "run_id=run-7;self=uav 2");  // the run's, always
+}
+
+TEST(ParticipantQos, TransportDefaultKeepsTheProfilesAndUdpReplacesThem) {
+  fdds::DomainParticipantQos profile;
+  profile.transport().use_builtin_transports = false;
+  auto tuned = std::make_shared<UDPv4TransportDescriptor>();
+  tuned->receiveBufferSize = 4194304;
+  profile.transport().user_transports.push_back(tuned);
+
+  fdds::DomainParticipantQos kept = profile;
+  dds::apply_participant_qos(kept, DdsConfig{}, kUav2);
+  EXPECT_FALSE(kept.transport().use_builtin_transports);
+  ASSERT_EQ(kept.transport().user_transports.size(), 1u);
+  EXPECT_EQ(kept.transport().user_transports[0], tuned);
+
+  fdds::DomainParticipantQos replaced = profile;
+  DdsConfig udp;
+  udp.transport = "udp";
+  dds::apply_participant_qos(replaced, udp, kUav2);
+  ASSERT_EQ(replaced.transport().user_transports.size(), 1u);
+  const auto fresh =
+      std::dynamic_pointer_cast<UDPv4TransportDescriptor>(replaced.transport().user_transports[0]);
+  ASSERT_NE(fresh, nullptr);
+  EXPECT_NE(fresh, tuned);
+  EXPECT_EQ(fresh->receiveBufferSize, 0u);  // Fast DDS's default: the system's
+}
+
+TEST(ParticipantQos, HubsReplaceTheProfilesDiscoveryServer) {
+  fdds::DomainParticipantQos qos;
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  discovery.m_DiscoveryServers.push_back(server_at(11811));
+  DdsConfig hubs;
+  hubs.domain = 150 + ::getpid() % 50;
+  hubs.discovery = "hubs";
+  const dds::HubPeers peers{2, {0, 1}};
+  dds::apply_participant_qos(qos, hubs, kUav2, &peers);
+  EXPECT_EQ(discovery.discoveryProtocol, rtps::DiscoveryProtocol_t::SIMPLE);
+  EXPECT_TRUE(discovery.m_DiscoveryServers.empty());
+  // Participant 2 of domain d listens on 7400 + 250 d + 10 + 2 * 2.
+  const auto& own = qos.wire_protocol().builtin.metatrafficUnicastLocatorList;
+  ASSERT_EQ(own.size(), 1u);
+  EXPECT_EQ(own.begin()->port, static_cast<std::uint32_t>(7400 + 250 * hubs.domain + 14));
+  EXPECT_EQ(qos.wire_protocol().builtin.initialPeersList.size(), 2u);
+}
+
+TEST(ParticipantQos, HubsOverAProfileWithoutUdpSayWhy) {
+  fdds::DomainParticipantQos qos;
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.push_back(std::make_shared<SharedMemTransportDescriptor>());
+  DdsConfig hubs;
+  hubs.domain = 150 + ::getpid() % 50;
+  hubs.discovery = "hubs";
+  const dds::HubPeers peers{0, {1}};
+  try {
+    dds::apply_participant_qos(qos, hubs, kUav2, &peers);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "dds.discovery hubs announces over UDP loopback, but the default participant "
+              "profile's transports (which dds.transport default keeps) have no UDPv4: set "
+              "dds.transport udp or dds.discovery simple");
+  }
+}
+
+TEST(ParticipantQos, TheRunsDiscoveryServerReplacesTheProfiles) {
+  fdds::DomainParticipantQos qos;
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  discovery.m_DiscoveryServers.push_back(server_at(11811));
+  DdsConfig server;
+  server.discovery_server = "127.0.0.1:11900";
+  dds::apply_participant_qos(qos, server, kUav2);
+  EXPECT_EQ(discovery.discoveryProtocol, rtps::DiscoveryProtocol_t::CLIENT);
+  ASSERT_EQ(discovery.m_DiscoveryServers.size(), 1u);
+  const auto& only = discovery.m_DiscoveryServers.front();
+  EXPECT_EQ(only.metatrafficUnicastLocatorList.begin()->port, 11900u);
+  std::ostringstream prefix;
+  prefix << only.guidPrefix;
+  EXPECT_EQ(prefix.str(), "44.53.00.5f.45.50.52.4f.53.49.4d.41");  // server id 0's
+}
+
+}  // namespace
+}  // namespace skyweave
