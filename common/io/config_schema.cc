@@ -293,11 +293,13 @@ std::vector<SchemaEntry> build_schema() {
       integer("dds.domain", SKYWEAVE_FIELD(dds.domain), "0", "", Range::closed(0, 232),
               "DDS domain id; 0 = skyweave swarm picks one per run"),
       choice("dds.transport", SKYWEAVE_FIELD(dds.transport), "default",
-             names({"default", "shm", "udp"}), "Fast DDS transport"),
+             names({"default", "shm", "udp"}),
+             "Fast DDS transport; default: the XML profile's (else shared memory + UDP)"),
       choice("dds.discovery", SKYWEAVE_FIELD(dds.discovery), "auto",
              names({"auto", "simple", "hubs"}),
-             "simple: multicast, any hosts; hubs: one host, each process finds only its peers; "
-             "auto: hubs in skyweave swarm unless shm or a discovery server, else simple"),
+             "simple: multicast (or the XML profile's), any hosts; hubs: one host, each process "
+             "finds only its peers; auto: hubs in skyweave swarm unless shm, a discovery server "
+             "or a profile's own discovery, else simple"),
       {"dds.discovery_server", "string", "\"\"", "", "HOST:PORT with PORT in [1, 65535], or empty",
        "Fast DDS discovery server; empty = simple discovery", read_discovery_server,
        [](const Config& c) { return text_node(c.dds.discovery_server); }},
