@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 namespace skyweave::dds {
@@ -47,6 +48,10 @@ void load(fdds::DomainParticipantFactory& factory, const std::string& file, cons
 }  // namespace
 
 fdds::DomainParticipantQos default_participant_qos(const std::string& profile_file) {
+  // Fast DDS keeps the loaded profiles and the default QoS in the factory, for the whole process
+  // and unguarded; sessions made on several threads at once (the DDS tests) take turns here.
+  static std::mutex factory_state;
+  const std::lock_guard lock(factory_state);
   auto& factory = *fdds::DomainParticipantFactory::get_instance();
   // Reads the variable's file once per process, logging (not failing) when it cannot.
   factory.load_profiles();
