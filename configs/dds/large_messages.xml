@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Large messages: room for the policy broadcasts of training runs (each Policy sample some 50 KB,
-  more with BO-MADDPG's critic; the BS writes one per UAV at every sync point) and the
-  experience reports. Fast DDS's defaults size the shared-memory segment of a participant at
+  Large messages: room for the policy broadcasts of training runs (a Policy sample is some 20 KB
+  for layered, 50 KB for bo_maddpg with its critic; the BS writes one per UAV at every sync
+  point) and the experience reports. Fast DDS's defaults size the shared-memory segment of a participant at
   512 KiB, which N policies of 50 KB in flight fill from N = 10 on, and leave UDP sockets at the
   kernel's default buffers (net.core.rmem_default, 208 KiB here), where a burst of 64 KB fragments
   overflows and waits for a repair. This profile keeps both transports (shared memory first, as
