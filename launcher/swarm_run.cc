@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "common/io/run_directory.h"
 #include "common/transport/dds/dds_transport.h"
@@ -21,6 +22,7 @@
 #include "launcher/collect_run.h"
 #include "launcher/collector.h"
 #include "launcher/common_options.h"
+#include "launcher/domain_lock.h"
 #include "launcher/resume.h"
 #include "launcher/supervisor.h"
 
@@ -45,20 +47,33 @@ std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& pr
 
 // dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
 // not share a domain; Fast DDS maps domains above 232 to invalid UDP ports. With hub discovery
-// every process has fixed ports, so a domain whose ports another run holds is passed over.
-int pick_domain(const Config& c, const std::string& run_id, const std::string& discovery) {
-  if (c.dds.domain != 0) return c.dds.domain;
-  const int first = static_cast<int>(std::hash<std::string>{}(run_id) % 200);
+// every process has fixed ports, so a domain whose ports another run holds is passed over, and
+// the domain is held (DomainLock) until the swarm ends.
+struct PickedDomain {
+  int domain = 0;
+  std::optional<DomainLock> lock;
+};
+
+PickedDomain pick_domain(const Config& c, const std::string& run_id, const std::string& discovery) {
+  if (c.dds.domain != 0) return {c.dds.domain, std::nullopt};
+  const std::size_t hash = std::hash<std::string>{}(run_id);
   // Participant ids are topology indices (topology.h participant_index).
   const int participants = static_cast<int>(swarm_topology(c.scenario.uavs.count).size());
-  if (discovery != "hubs") return 1 + first;
+  if (discovery != "hubs") return {1 + static_cast<int>(hash % 200), std::nullopt};
   // Domains whose hub ports lie below the ephemeral range first: there no other socket can take
-  // them between this check and the participants' binds.
+  // them between this check and the participants' binds. The run id's hash picks where among
+  // them to start, so that launchers rarely contend for one lock.
   for (const bool below_ephemeral : {true, false}) {
-    for (int k = 0; k < 200; ++k) {
-      const int domain = 1 + (first + k) % 200;
-      if (below_ephemeral && !dds::hub_ports_below_ephemeral(domain, participants)) continue;
-      if (dds::hub_ports_free(domain, participants)) return domain;
+    std::vector<int> candidates;
+    for (int domain = 1; domain <= 200; ++domain) {
+      if (below_ephemeral != dds::hub_ports_below_ephemeral(domain, participants)) continue;
+      candidates.push_back(domain);
+    }
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const int domain = candidates[(hash + k) % candidates.size()];
+      auto lock = DomainLock::try_take(domain);
+      if (!lock) continue;  // another launcher's swarm is on it, or about to be
+      if (dds::hub_ports_free(domain, participants)) return {domain, std::move(lock)};
     }
   }
   throw std::runtime_error("dds.domain: no domain in 1..200 has the UDP ports of " +
@@ -82,7 +97,9 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   Config config = base;
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
   config.dds.discovery = pick_discovery(base.dds, profile);
-  config.dds.domain = pick_domain(base, run_id, config.dds.discovery);
+  // Held until the swarm is over: no other launcher takes the domain meanwhile.
+  const PickedDomain picked = pick_domain(base, run_id, config.dds.discovery);
+  config.dds.domain = picked.domain;
   const int n = config.scenario.uavs.count;
 
   const bool resume = !options.resume_file.empty();
