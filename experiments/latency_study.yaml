@@ -4,7 +4,9 @@
 # virtual realtime clock (same seed, same config), so that the difference is what the processes
 # add. BO-MADDPG trains 20 episodes (fewer than Fig. 5: a realtime run cannot go faster than its
 # clock: 25 episodes of 200 slots, 8 min per run); EDA-NF flies the fixed nearest-GU tour from random starts at 20 Mbit per
-# GU (where it relays, docs/results.md's regime sweep) for one episode of up to 200 slots.
+# GU for one episode of up to 200 slots, with the BS on the area's corner and 2.1 km beyond it
+# (where it relays more, docs/results.md's regime sweep). An entry ENTRY_sim is ENTRY in sim; entry
+# names hold no '-' (the figure reads the entry from the variant name before its grid part).
 # Realtime swarms wait on the clock, not the CPU: five at a time.
 description: "Report latency in realtime: BO-MADDPG reward and EDA-NF completion against u2b latency, swarm and sim"
 config: ../configs/paper.yaml
@@ -30,8 +32,17 @@ runs:
     policy: nearest_gu
     episodes: 1
     set: [uavs.start=random, gus.data_bits=20e6, formation.strategy=eda_nf]
+  - name: eda_nf_bs2500
+    command: swarm
+    policy: nearest_gu
+    episodes: 1
+    set: [uavs.start=random, gus.data_bits=20e6, formation.strategy=eda_nf, "bs.position=[2500, 2500]"]
   - {name: bo_maddpg_sim, algo: bo_maddpg}
   - name: eda_nf_sim
     policy: nearest_gu
     episodes: 1
     set: [uavs.start=random, gus.data_bits=20e6, formation.strategy=eda_nf]
+  - name: eda_nf_bs2500_sim
+    policy: nearest_gu
+    episodes: 1
+    set: [uavs.start=random, gus.data_bits=20e6, formation.strategy=eda_nf, "bs.position=[2500, 2500]"]

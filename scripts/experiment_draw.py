@@ -307,12 +307,13 @@ def latency_study(root):
                                   read_table(root, "latency_curves.csv"),
                                   read_table(root, "latency_completion.csv"))
     fig, axes = figure(3)
-    bands(axes[0], [r for r in curves if r["variant"].startswith("swarm")], "episode")
+    bands(axes[0], [r for r in curves if "(swarm)" in r["variant"]], "episode")
     panel(axes[0], "(a) BO-MADDPG evaluation reward, swarm", "training episodes", "reward")
-    against(axes[1], reward, "u2b_ms", "command")
+    against(axes[1], reward, "u2b_ms", "entry")
     panel(axes[1], "(b) BO-MADDPG final reward", "u2b report latency (ms)", "reward")
-    against(axes[2], completion, "u2b_ms", "command")
-    panel(axes[2], "(c) EDA-NF completion (T + 1 if not)", "u2b report latency (ms)", "slot")
+    against(axes[2], completion, "u2b_ms", "entry")
+    panel(axes[2], "(c) EDA-NF completion, nearest-GU tours (T + 1 if not)",
+          "u2b report latency (ms)", "slot")
     for ax in axes[1:]:
         ax.set_xscale("symlog", linthresh=50)
     save(fig, root, "latency_study")
