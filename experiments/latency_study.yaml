@@ -24,7 +24,7 @@ quick:
   eval_every: 1
   set: [episode.slots=10, clock.slot_ms=50]
   grid:
-    latency.u2b_ms: [0, 100]
+    latency.u2b_ms: [100]
 runs:
   - {name: bo_maddpg, command: swarm, algo: bo_maddpg}
   - name: eda_nf
