@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/io/config.h"
+#include "common/version/version.h"
 #include "launcher/bench_command.h"
 #include "launcher/bo_command.h"
 #include "launcher/collect_run.h"
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("skyweave"));
   CLI::App app{"skyweave: multi-UAV data collection with BO-enhanced MADDPG over DDS"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", version_text("skyweave"),
+                       "print the version, git commit, compiler and target and exit");
 
   Commands commands;
   add_sim(app, commands);
@@ -42,6 +45,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

@@ -10,9 +10,13 @@ list(FILTER test_sources EXCLUDE REGEX "/swarm/")
 add_executable(skyweave_tests ${test_sources})
 target_compile_options(skyweave_tests PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds GTest::gtest_main)
+# What run.json and --version must say of this build, known here without their code.
+set(expected_build SKYWEAVE_EXPECTED_VERSION="${PROJECT_VERSION}"
+                   SKYWEAVE_EXPECTED_MARCH="$<$<BOOL:${SKYWEAVE_NATIVE}>:native>")
 target_compile_definitions(skyweave_tests PRIVATE
   SKYWEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SKYWEAVE_BINARY="$<TARGET_FILE:skyweave>")
+  SKYWEAVE_BINARY="$<TARGET_FILE:skyweave>"
+  ${expected_build})
 add_dependencies(skyweave_tests skyweave)
 gtest_discover_tests(skyweave_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 
@@ -35,6 +39,7 @@ target_link_libraries(skyweave_swarm_tests PRIVATE skyweave_launcher GTest::gtes
 target_compile_definitions(skyweave_swarm_tests PRIVATE
   SKYWEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKYWEAVE_BINARY="$<TARGET_FILE:skyweave>"
+  ${expected_build}
   SKYWEAVE_ROGUE="$<TARGET_FILE:skyweave_rogue>")
 add_dependencies(skyweave_swarm_tests skyweave skyweave_rogue)
 gtest_discover_tests(skyweave_swarm_tests

@@ -32,6 +32,33 @@ inline CommandResult run_skyweave(const std::string& args) {
   return r;
 }
 
+// The commit the source tree is at (`git rev-parse HEAD`), empty when it is no git checkout: what
+// a build of it must name, found without the build's own code.
+inline std::string source_head() {
+  const std::string cmd =
+      "git -C '" + std::string(SKYWEAVE_SOURCE_DIR) + "' rev-parse HEAD 2>/dev/null";
+  std::string out;
+  if (FILE* pipe = ::popen(cmd.c_str(), "r")) {
+    char buf[128];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+    if (::pclose(pipe) != 0) out.clear();
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+// The abbreviated hash of a `git describe --always --dirty` text ("249610c-dirty",
+// "v1.0-3-g249610c").
+inline std::string described_hash(std::string described) {
+  const std::string dirty = "-dirty";
+  if (described.size() > dirty.size() &&
+      described.compare(described.size() - dirty.size(), dirty.size(), dirty) == 0) {
+    described.resize(described.size() - dirty.size());
+  }
+  const auto g = described.rfind("-g");
+  return g == std::string::npos ? described : described.substr(g + 2);
+}
+
 inline std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
