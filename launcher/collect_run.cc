@@ -10,6 +10,7 @@
 #include "common/transport/topology.h"
 #include "launcher/collector.h"
 #include "launcher/common_options.h"
+#include "launcher/run_record.h"
 #include "launcher/supervisor.h"
 
 namespace skyweave {
@@ -30,6 +31,10 @@ DdsOptions launcher_dds_options(const Config& config, const std::string& run_id,
 void run_collect(const Config& config, const CollectOptions& o) {
   if (o.run_id.empty()) throw std::invalid_argument("collect needs the run's --run-id");
   RunDirectory run(o.out_dir);
+  // The roles were started by hand: the domain and discovery are the configuration's as given.
+  write_run_file(run, config,
+                 RunRecord{"collect", o.run_id, o.episodes, "",
+                           RunDds{config.dds.domain, config.dds.discovery, o.dds_profile}});
   Collector collector(config, run, CollectorOptions{"swarm", o.episodes, true});
   InterruptFlag interrupt;
   DdsOptions dds = launcher_dds_options(config, o.run_id, o.dds_profile, o.discovery_timeout_s);

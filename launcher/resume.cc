@@ -10,10 +10,6 @@
 
 namespace skyweave {
 
-void write_run_file(const RunDirectory& run, int episodes) {
-  run.write_file("run.json", nlohmann::json{{"episodes", episodes}}.dump() + "\n");
-}
-
 ResumePlan plan_resume(const std::filesystem::path& dir, std::optional<int> episodes) {
   ResumePlan plan;
   plan.config = load_config((dir / "config.yaml").string());

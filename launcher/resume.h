@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "common/io/config.h"
-#include "common/io/run_directory.h"
 #include "common/protocol/episode_schedule.h"
 
 namespace skyweave {
@@ -30,8 +29,5 @@ struct ResumePlan {
 // std::invalid_argument naming the missing or bad file (the launcher exits 2), ConfigError for a
 // bad config.yaml.
 ResumePlan plan_resume(const std::filesystem::path& dir, std::optional<int> episodes);
-
-// run.json: what --resume needs besides config.yaml.
-void write_run_file(const RunDirectory& run, int episodes);
 
 }  // namespace skyweave

@@ -15,6 +15,7 @@
 #include "launcher/collector.h"
 #include "launcher/common_options.h"
 #include "launcher/resume.h"
+#include "launcher/run_record.h"
 #include "uav_agent/uav_role.h"
 
 namespace skyweave {
@@ -33,7 +34,12 @@ void run_sim(const Config& config, const SimOptions& options) {
       options.resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
   BsRole bs(config, run_id, options.episodes, checkpoint_sink(run.path() / "checkpoints"),
             options.payload);
-  if (!options.resume) write_run_file(run, options.episodes);
+  const RunRecord record{"sim", run_id, options.episodes, options.policy, std::nullopt};
+  if (options.resume) {
+    record_resume(run, config, record, options.start.train_episodes);
+  } else {
+    write_run_file(run, config, record);
+  }
 
   Collector collector(config, run,
                       CollectorOptions{"sim", options.episodes, true,

@@ -24,6 +24,7 @@
 #include "launcher/common_options.h"
 #include "launcher/domain_lock.h"
 #include "launcher/resume.h"
+#include "launcher/run_record.h"
 #include "launcher/supervisor.h"
 
 namespace skyweave {
@@ -104,7 +105,13 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
 
   const bool resume = !options.resume_file.empty();
   RunDirectory run = resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
-  if (!resume) write_run_file(run, options.episodes);
+  const RunRecord record{"swarm", run_id, options.episodes, options.policy,
+                         RunDds{config.dds.domain, config.dds.discovery, options.dds_profile}};
+  if (resume) {
+    record_resume(run, config, record, options.start.train_episodes);
+  } else {
+    write_run_file(run, config, record);
+  }
   Collector collector(config, run,
                       CollectorOptions{"swarm", options.episodes, true,
                                        resume ? options.start.train_episodes : -1});

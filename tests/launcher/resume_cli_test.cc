@@ -2,6 +2,8 @@
 // run changes none of its files. The resume of a killed run is LearningSwarm's test.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/launcher/cli_util.h"
 
 namespace skyweave {
@@ -62,6 +64,33 @@ TEST(ResumeCli, ResumingAFinishedRunChangesNothing) {
   // The last evaluation (episode 3) is redone: cut back to the two before it, then written again.
   EXPECT_EQ(read_file(run / "eval_slots.csv"), eval_slots);
   EXPECT_EQ(read_file(run / "checkpoints" / "checkpoint.bin"), checkpoint);
+}
+
+TEST(ResumeCli, AResumeIsRecordedInRunJsonWithTheRunsNewLength) {
+  const fs::path dir = scratch("resume-record");
+  const fs::path run = dir / "run";
+  ASSERT_EQ(run_skyweave("sim --config " + kPaper + " --episodes 2" + kSmallTraining + " --out " +
+                         run.string())
+                .exit_code,
+            0);
+  const auto before = nlohmann::json::parse(read_file(run / "run.json"));
+  EXPECT_EQ(before["episodes"], 2);
+  EXPECT_FALSE(before.contains("resumed"));
+  const auto r = run_skyweave("sim --resume " + run.string() + " --episodes 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto after = nlohmann::json::parse(read_file(run / "run.json"));
+  // The run is now 3 episodes long (the experiment runner and a later resume read it) ...
+  EXPECT_EQ(after["episodes"], 3);
+  EXPECT_EQ(nlohmann::json::parse(read_file(run / "summary.json"))["episodes"], 3);
+  // ... how it was started is kept, and the resume is added: from the checkpoint's 2 episodes.
+  EXPECT_EQ(after["args"], before["args"]);
+  ASSERT_EQ(after["resumed"].size(), 1u) << after.dump();
+  const auto& resume = after["resumed"][0];
+  EXPECT_EQ(resume["from_episode"], 2);
+  EXPECT_EQ(resume["command"], "sim");
+  EXPECT_EQ(resume["args"][1], "--resume");
+  EXPECT_EQ(resume["algo"], "layered");
+  EXPECT_EQ(resume["build"], before["build"]);
 }
 
 }  // namespace

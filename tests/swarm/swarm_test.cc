@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "common/io/config.h"
 #include "common/transport/dds/shm_cleanup.h"
 #include "tests/launcher/cli_util.h"
 
@@ -152,6 +153,50 @@ TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {
   EXPECT_EQ(rejected.value("non_finite", 0), 1) << rejected.dump();
   EXPECT_EQ(rejected.value("wrong_run", 0), 1) << rejected.dump();
   EXPECT_EQ(rejected.value("future_slot", 0), 1) << rejected.dump();
+}
+
+TEST(Swarm, RunJsonAndTheLogsNameDomainDiscoveryProfileAndBuild) {
+  const fs::path dir = scratch("swarm-run-record");
+  const std::string args = "--config " + kPaper +
+                           " --uavs 1 --episodes 1 --policy random --set episode.slots=5 "
+                           "--set clock.stall_s=20 ";
+  const std::string profile = std::string(SKYWEAVE_SOURCE_DIR) + "/configs/dds/udp_only.xml";
+  // dds.domain 0 and discovery auto: the launcher picks both; a UDP profile of simple discovery
+  // leaves auto at hubs.
+  const auto picked = run_skyweave("swarm " + args + "--dds-profile " + profile + " --out " +
+                                   (dir / "picked").string());
+  ASSERT_EQ(picked.exit_code, 0) << picked.output;
+  const auto p = nlohmann::json::parse(read_file(dir / "picked" / "run.json"));
+  const Config resolved = load_config((dir / "picked" / "config.yaml").string());
+  EXPECT_EQ(p["command"], "swarm");
+  EXPECT_EQ(p["policy"], "random");
+  EXPECT_EQ(p["dds"]["domain"], resolved.dds.domain) << p.dump();
+  EXPECT_GE(resolved.dds.domain, 1);
+  EXPECT_LE(resolved.dds.domain, 200);
+  EXPECT_EQ(p["dds"]["discovery"], "hubs") << p.dump();
+  EXPECT_EQ(p["dds"]["profile_file"], profile) << p.dump();
+  EXPECT_EQ(p["build"]["version"], SKYWEAVE_EXPECTED_VERSION);
+  const std::string march = SKYWEAVE_EXPECTED_MARCH;
+  if (!march.empty()) {
+    EXPECT_EQ(p["build"]["march"], march) << p.dump();
+  }
+  const std::string head = testing::source_head();
+  if (!head.empty()) {
+    EXPECT_EQ(head.rfind(testing::described_hash(p["build"]["commit"]), 0), 0u) << p.dump();
+  }
+
+  // Both given: recorded as given.
+  const int domain = 100 + ::getpid() % 50;
+  const std::string run_id = "record-test-" + std::to_string(::getpid());
+  const auto given = run_skyweave(
+      "swarm " + args + "--set dds.discovery=simple --set dds.domain=" + std::to_string(domain) +
+      " --run-id " + run_id + " --out " + (dir / "given").string());
+  ASSERT_EQ(given.exit_code, 0) << given.output;
+  const auto g = nlohmann::json::parse(read_file(dir / "given" / "run.json"));
+  EXPECT_EQ(g["run_id"], run_id);
+  EXPECT_EQ(g["dds"]["domain"], domain) << g.dump();
+  EXPECT_EQ(g["dds"]["discovery"], "simple") << g.dump();
+  EXPECT_TRUE(g["dds"]["profile_file"].is_null()) << g.dump();
 }
 
 // pids of live processes whose command line contains `needle`.
