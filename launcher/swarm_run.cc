@@ -93,6 +93,9 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   // The children are told the same file whatever their working directory.
   if (!options.dds_profile.empty())
     options.dds_profile = std::filesystem::absolute(options.dds_profile).string();
+  const bool resume = !options.resume_file.empty();
+  // A bad --out is a bad command line: refused before a domain is taken or anything is written.
+  if (!resume) RunDirectory::require_new(options.out_dir);
   // Also reads FASTRTPS_DEFAULT_PROFILES_FILE: a bad file stops the run before any child starts.
   const dds::ProfileDiscovery profile = dds::default_profile_discovery(options.dds_profile);
   Config config = base;
@@ -103,7 +106,6 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   config.dds.domain = picked.domain;
   const int n = config.scenario.uavs.count;
 
-  const bool resume = !options.resume_file.empty();
   RunDirectory run = resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
   const RunRecord record{"swarm", run_id, options.episodes, options.policy,
                          RunDds{config.dds.domain, config.dds.discovery, options.dds_profile}};

@@ -29,15 +29,20 @@ void write_all(int fd, std::string_view data, const std::string& name) {
 
 }  // namespace
 
-RunDirectory::RunDirectory(std::filesystem::path path) : path_(std::move(path)) {
+void RunDirectory::require_new(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(path_, ec)) {
-    if (!fs::is_directory(path_, ec) || !fs::is_empty(path_, ec)) {
-      throw std::runtime_error("output directory " + path_.string() +
-                               " exists and is not empty; choose another --out");
-    }
-  } else if (!fs::create_directories(path_, ec)) {
+  if (fs::exists(path, ec) && (!fs::is_directory(path, ec) || !fs::is_empty(path, ec))) {
+    throw std::invalid_argument("output directory " + path.string() +
+                                " exists and is not empty; choose another --out");
+  }
+}
+
+RunDirectory::RunDirectory(std::filesystem::path path) : path_(std::move(path)) {
+  namespace fs = std::filesystem;
+  require_new(path_);
+  std::error_code ec;
+  if (!fs::exists(path_, ec) && !fs::create_directories(path_, ec)) {
     throw std::runtime_error("cannot create output directory " + path_.string() + ": " +
                              ec.message());
   }

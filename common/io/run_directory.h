@@ -11,9 +11,12 @@ namespace skyweave {
 
 class RunDirectory {
  public:
-  // Creates `path` (and parents). Throws std::runtime_error when it cannot, or when `path` exists
-  // and is not an empty directory (a run never overwrites another run's results).
+  // Creates `path` (and parents). Throws std::invalid_argument when `path` exists and is not an
+  // empty directory (a run never overwrites another run's results: a bad --out, like any bad
+  // command line), std::runtime_error when it cannot create it.
   explicit RunDirectory(std::filesystem::path path);
+  // The constructor's check alone, for a command to refuse its --out before it starts anything.
+  static void require_new(const std::filesystem::path& path);
   // An existing run directory, to continue (`--resume`). Throws std::runtime_error when `path` is
   // not a directory.
   static RunDirectory reopen(std::filesystem::path path);

@@ -163,5 +163,28 @@ TEST(SimCli, HelpExitsZero) {
   EXPECT_NE(r.output.find("--policy"), std::string::npos);
 }
 
+TEST(SimCli, AnExistingNonEmptyOutIsABadCommandLine) {
+  const fs::path dir = scratch("existing-out");
+  const fs::path out = dir / "taken";
+  fs::create_directories(out);
+  testing::write_file(out / "notes.txt", "someone's results\n");
+  for (const char* command : {"sim", "swarm"}) {
+    const auto r = run_skyweave(std::string(command) + " --config " + kPaper +
+                                " --episodes 1 --set episode.slots=5 --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("output directory " + out.string() + " exists and is not empty"),
+              std::string::npos)
+        << r.output;
+    // Refused before anything was written into it (a swarm would have made logs/ first).
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename());
+    EXPECT_EQ(names, std::vector<std::string>{"notes.txt"}) << command;
+  }
+  EXPECT_EQ(read_file(out / "notes.txt"), "someone's results\n");
+  // An empty directory is a fine --out.
+  fs::create_directories(dir / "empty");
+  EXPECT_EQ(run_skyweave(sim(dir / "empty", "")).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace skyweave
