@@ -138,7 +138,8 @@ void add_bo(CLI::App& app, Commands& commands) {
   CLI::App* next = bo->add_subcommand("next", "the EI-maximizing point in a disk");
   next->add_option("--data", a->data, "JSON {X, y, noise, length_scale}")->required();
   next->add_option("--center", a->center, "disk centre X,Y (normalized)")->required();
-  next->add_option("--radius", a->radius, "disk radius (normalized)")->required();
+  // Required: the variable's initial value is no default to show.
+  next->add_option("--radius", a->radius, "disk radius (normalized)")->required()->default_str("");
   commands.add(next, [a] {
     bo_next(a->data, a->center, a->radius);
     return 0;

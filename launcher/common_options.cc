@@ -10,7 +10,8 @@ namespace skyweave {
 void add_config_options(CLI::App& cmd, ConfigArgs& a, const std::string& config_help,
                         const std::string& set_help) {
   cmd.add_option("--config", a.path, config_help);
-  cmd.add_option("--set", a.sets, set_help);
+  // No default shown: none are given unless given (an empty list would print as "[]").
+  cmd.add_option("--set", a.sets, set_help)->default_str("");
 }
 
 void add_run_options(CLI::App& cmd, RunArgs& a) {

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", version_text("skyweave"),
                        "print the version, git commit, compiler and target and exit");
+  // --help shows every default; subcommands take this from their parent when they are added.
+  app.option_defaults()->always_capture_default();
 
   Commands commands;
   add_sim(app, commands);

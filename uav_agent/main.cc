@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   int id = 0, episodes = 1;
   std::string policy = "hover";
   StartPoint start;
-  app.add_option("--id", id, "UAV id, 1..N")->required();
+  // Required: the variable's initial value is no default to show.
+  app.add_option("--id", id, "UAV id, 1..N")->required()->default_str("");
   app.add_option("--policy", policy, "scripted trajectory policy (learn.algo none)")
       ->check(CLI::IsMember(scripted_policy_names()));
   app.add_option("--episodes", episodes, "training episodes of the run")

@@ -10,11 +10,15 @@
 namespace skyweave {
 
 void add_role_process_options(CLI::App& app, RoleProcessArgs& a) {
+  // --help shows every default, of these options and of the role's own, added after them.
+  app.option_defaults()->always_capture_default();
   app.add_option("--config", a.config_path,
                  "scenario YAML (the launcher passes the run's config.yaml)")
       ->required();
   app.add_option("--run-id", a.run_id, "run id; every sample of the run carries it")->required();
-  app.add_option("--set", a.sets, "override a config key, KEY=VALUE (repeatable)");
+  // No default shown: an empty list would print as "[]".
+  app.add_option("--set", a.sets, "override a config key, KEY=VALUE (repeatable)")
+      ->default_str("");
   app.add_option("--dds-profile", a.dds_profile,
                  "Fast DDS XML profiles file (FASTRTPS_DEFAULT_PROFILES_FILE works too)");
   app.add_option("--discovery-timeout", a.discovery_timeout_s,

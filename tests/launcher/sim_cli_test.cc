@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -161,6 +162,19 @@ TEST(SimCli, HelpExitsZero) {
   const auto r = run_skyweave("sim --help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("--policy"), std::string::npos);
+}
+
+TEST(SimCli, HelpShowsTheDefaults) {
+  const auto sim_help = run_skyweave("sim --help");
+  ASSERT_EQ(sim_help.exit_code, 0);
+  // --episodes 1 and --policy hover (docs/commands.md).
+  EXPECT_TRUE(std::regex_search(sim_help.output, std::regex("--episodes \\S*=1\\b")))
+      << sim_help.output;
+  EXPECT_TRUE(std::regex_search(sim_help.output, std::regex("--policy \\S*=hover\\b")))
+      << sim_help.output;
+  const auto swarm_help = run_skyweave("swarm --help");
+  EXPECT_TRUE(std::regex_search(swarm_help.output, std::regex("--discovery-timeout \\S*=60\\b")))
+      << swarm_help.output;
 }
 
 TEST(SimCli, AnExistingNonEmptyOutIsABadCommandLine) {
