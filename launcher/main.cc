@@ -2,6 +2,7 @@
 // over Fast DDS), collect, bench, bo, config, plot, experiment; each declared in its own file
 // (command.h). Exit codes: 0 done, 1 runtime failure, 2 bad command line or configuration (nothing
 // written).
+#include <spdlog/cfg/env.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   using namespace skyweave;
   // Logs and progress on stderr: stdout carries results (JSON lines of `bench`, YAML of `config`).
   spdlog::set_default_logger(spdlog::stderr_color_mt("skyweave"));
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=warn, say
   CLI::App app{"skyweave: multi-UAV data collection with BO-enhanced MADDPG over DDS"};
   app.require_subcommand(1);
   app.set_version_flag("--version", version_text("skyweave"),

@@ -1,7 +1,9 @@
 // The command line and main loop shared by the role executables (skyweave-env, skyweave-uav,
 // skyweave-bs): `--config FILE --run-id R [--set K=V]... [--dds-profile FILE]` plus the role's own
 // options, then the role over Fast DDS until the run ends. Exit codes: 0 the run ended, 1 a runtime
-// failure (stall, discovery timeout, DDS error), 2 a bad command line or configuration.
+// failure (stall, discovery timeout, DDS error), 2 a bad command line or configuration. Logs on
+// stderr through spdlog at SPDLOG_LEVEL: what the process is (role, run, domain, build), when the
+// run's processes were all ready, and how the run ended.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -185,7 +185,7 @@ TEST(Swarm, RunJsonAndTheLogsNameDomainDiscoveryProfileAndBuild) {
     EXPECT_EQ(head.rfind(testing::described_hash(p["build"]["commit"]), 0), 0u) << p.dump();
   }
 
-  // Both given: recorded as given.
+  // Both given: recorded as given, and every role's log says so.
   const int domain = 100 + ::getpid() % 50;
   const std::string run_id = "record-test-" + std::to_string(::getpid());
   const auto given = run_skyweave(
@@ -197,6 +197,17 @@ TEST(Swarm, RunJsonAndTheLogsNameDomainDiscoveryProfileAndBuild) {
   EXPECT_EQ(g["dds"]["domain"], domain) << g.dump();
   EXPECT_EQ(g["dds"]["discovery"], "simple") << g.dump();
   EXPECT_TRUE(g["dds"]["profile_file"].is_null()) << g.dump();
+  for (const auto& [log, role] : std::vector<std::pair<std::string, std::string>>{
+           {"env", "env"}, {"bs", "bs"}, {"uav-1", "uav 1"}}) {
+    const std::string text = read_file(dir / "given" / "logs" / (log + ".log"));
+    const std::string start = role + ": run " + run_id + ", 1 UAV, DDS domain " +
+                              std::to_string(domain) + ", discovery simple";
+    EXPECT_NE(text.find(start), std::string::npos) << log << ": " << text;
+    EXPECT_NE(text.find(role + ": every process of the run is ready after"), std::string::npos)
+        << log << ": " << text;
+    EXPECT_NE(text.find(role + ": run " + run_id + " done after"), std::string::npos)
+        << log << ": " << text;
+  }
 }
 
 // pids of live processes whose command line contains `needle`.
