@@ -3,18 +3,22 @@
 #pragma once
 
 #include <chrono>
+#include <cstdio>
 
 namespace skyweave {
 
 class Progress {
  public:
   explicit Progress(int total_episodes);
+  // Redraws on `out` if `terminal` (tests), else logs.
+  Progress(int total_episodes, std::FILE* out, bool terminal);
   ~Progress();
   // After each finished episode.
   void episode_done(int episodes_done, long long slots_done, double last_reward);
 
  private:
   int total_;
+  std::FILE* out_;
   bool tty_;
   std::chrono::steady_clock::time_point start_;
 };
