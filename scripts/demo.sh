@@ -7,7 +7,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
-scripts/build.sh release
+# Only what it runs: the launcher, which depends on the role programs it starts.
+scripts/build.sh release skyweave
 out=${SKYWEAVE_OUT:-runs/demo-$(date +%Y%m%d-%H%M%S)}
 build/release/bin/skyweave swarm --config configs/paper.yaml --algo bo_maddpg --episodes 100 \
   --eval-every 5 --out "$out" "$@"
