@@ -2,6 +2,7 @@
 // over Fast DDS), collect, bench, bo, config, plot, experiment; each declared in its own file
 // (command.h). Exit codes: 0 done, 1 runtime failure, 2 bad command line or configuration (nothing
 // written).
+#include <spdlog/cfg/env.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -10,6 +11,7 @@
 #include <stdexcept>
 
 #include "common/io/config.h"
+#include "common/version/version.h"
 #include "launcher/bench_command.h"
 #include "launcher/bo_command.h"
 #include "launcher/collect_run.h"
@@ -24,8 +26,13 @@ int main(int argc, char** argv) {
   using namespace skyweave;
   // Logs and progress on stderr: stdout carries results (JSON lines of `bench`, YAML of `config`).
   spdlog::set_default_logger(spdlog::stderr_color_mt("skyweave"));
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=warn, say
   CLI::App app{"skyweave: multi-UAV data collection with BO-enhanced MADDPG over DDS"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", version_text("skyweave"),
+                       "print the version, git commit, compiler and target and exit");
+  // --help shows every default; subcommands take this from their parent when they are added.
+  app.option_defaults()->always_capture_default();
 
   Commands commands;
   add_sim(app, commands);
@@ -42,6 +49,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

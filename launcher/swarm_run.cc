@@ -24,6 +24,7 @@
 #include "launcher/common_options.h"
 #include "launcher/domain_lock.h"
 #include "launcher/resume.h"
+#include "launcher/run_record.h"
 #include "launcher/supervisor.h"
 
 namespace skyweave {
@@ -92,6 +93,9 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   // The children are told the same file whatever their working directory.
   if (!options.dds_profile.empty())
     options.dds_profile = std::filesystem::absolute(options.dds_profile).string();
+  const bool resume = !options.resume_file.empty();
+  // A bad --out is a bad command line: refused before a domain is taken or anything is written.
+  if (!resume) RunDirectory::require_new(options.out_dir);
   // Also reads FASTRTPS_DEFAULT_PROFILES_FILE: a bad file stops the run before any child starts.
   const dds::ProfileDiscovery profile = dds::default_profile_discovery(options.dds_profile);
   Config config = base;
@@ -102,9 +106,14 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   config.dds.domain = picked.domain;
   const int n = config.scenario.uavs.count;
 
-  const bool resume = !options.resume_file.empty();
   RunDirectory run = resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
-  if (!resume) write_run_file(run, options.episodes);
+  const RunRecord record{"swarm", run_id, options.episodes, options.policy,
+                         RunDds{config.dds.domain, config.dds.discovery, options.dds_profile}};
+  if (resume) {
+    record_resume(run, config, record, options.start.train_episodes);
+  } else {
+    write_run_file(run, config, record);
+  }
   Collector collector(config, run,
                       CollectorOptions{"swarm", options.episodes, true,
                                        resume ? options.start.train_episodes : -1});
