@@ -64,14 +64,13 @@ PickedDomain pick_domain(const Config& c, const std::string& run_id, const std::
   // Domains whose hub ports lie below the ephemeral range first: there no other socket can take
   // them between this check and the participants' binds. The run id's hash picks where among
   // them to start, so that launchers rarely contend for one lock.
-  for (const bool below_ephemeral : {true, false}) {
-    std::vector<int> candidates;
-    for (int domain = 1; domain <= 200; ++domain) {
-      if (below_ephemeral != dds::hub_ports_below_ephemeral(domain, participants)) continue;
-      candidates.push_back(domain);
-    }
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      const int domain = candidates[(hash + k) % candidates.size()];
+  std::vector<int> below, above;
+  for (int domain = 1; domain <= 200; ++domain) {
+    (dds::hub_ports_below_ephemeral(domain, participants) ? below : above).push_back(domain);
+  }
+  for (const std::vector<int>* candidates : {&below, &above}) {
+    for (std::size_t k = 0; k < candidates->size(); ++k) {
+      const int domain = (*candidates)[(hash + k) % candidates->size()];
       auto lock = DomainLock::try_take(domain);
       if (!lock) continue;  // another launcher's swarm is on it, or about to be
       if (dds::hub_ports_free(domain, participants)) return {domain, std::move(lock)};

@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "common/stats/summary.h"
 #include "launcher/figures/figures.h"
 #include "launcher/figures/run_data.h"
 #include "launcher/figures/run_summary.h"
@@ -18,12 +19,6 @@ struct Measured {
   std::map<std::string, TopicTraffic> per_slot;  // by topic
   double planner_p50 = 0, planner_p99 = 0, cpu_us_per_slot = 0;
 };
-
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
 
 }  // namespace
 
@@ -78,10 +73,12 @@ FigureOutput swarm_overhead(const FigureInput& in) {
       // A topic a seed did not write counts as 0 for it.
       std::vector<double> mm = m, bb = bytes[topic];
       mm.resize(runs.size(), 0.0), bb.resize(runs.size(), 0.0);
-      topics.add({key.first, cell(key.second), topic, cell(n), cell(mean(mm)), cell(mean(bb))});
+      topics.add({key.first, cell(key.second), topic, cell(n), cell(stats::mean(mm)),
+                  cell(stats::mean(bb))});
     }
-    summary.add({key.first, cell(key.second), cell(n), cell(mean(total)), cell(mean(training)),
-                 cell(mean(proposals)), cell(mean(p50)), cell(mean(p99)), cell(mean(cpu))});
+    summary.add({key.first, cell(key.second), cell(n), cell(stats::mean(total)),
+                 cell(stats::mean(training)), cell(stats::mean(proposals)), cell(stats::mean(p50)),
+                 cell(stats::mean(p99)), cell(stats::mean(cpu))});
   }
   topics.write(in.tables / "overhead_topics.csv");
   summary.write(in.tables / "overhead.csv");
