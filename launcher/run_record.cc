@@ -103,4 +103,13 @@ void record_resume(const RunDirectory& run, const Config& config, const RunRecor
   run.write_file("run.json", j.dump(2) + "\n");
 }
 
+void record_run(const RunDirectory& run, const Config& config, const RunRecord& record,
+                std::optional<int> resumed_from) {
+  if (resumed_from) {
+    record_resume(run, config, record, *resumed_from);
+  } else {
+    write_run_file(run, config, record);
+  }
+}
+
 }  // namespace skyweave

@@ -40,6 +40,10 @@ void write_run_file(const RunDirectory& run, const Config& config, const RunReco
 void record_resume(const RunDirectory& run, const Config& config, const RunRecord& record,
                    int train_episodes);
 
+// A new run's run.json, or with `resumed_from` (the training episodes done) a resume's entry.
+void record_run(const RunDirectory& run, const Config& config, const RunRecord& record,
+                std::optional<int> resumed_from);
+
 // The host's CPU model (/proc/cpuinfo "model name"); "unknown" when the file names none.
 std::string cpu_model();
 

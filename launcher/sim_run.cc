@@ -35,11 +35,8 @@ void run_sim(const Config& config, const SimOptions& options) {
   BsRole bs(config, run_id, options.episodes, checkpoint_sink(run.path() / "checkpoints"),
             options.payload);
   const RunRecord record{"sim", run_id, options.episodes, options.policy, std::nullopt};
-  if (options.resume) {
-    record_resume(run, config, record, options.start.train_episodes);
-  } else {
-    write_run_file(run, config, record);
-  }
+  record_run(run, config, record,
+             options.resume ? std::optional(options.start.train_episodes) : std::nullopt);
 
   Collector collector(config, run,
                       CollectorOptions{"sim", options.episodes, true,

@@ -108,11 +108,8 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   RunDirectory run = resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
   const RunRecord record{"swarm", run_id, options.episodes, options.policy,
                          RunDds{config.dds.domain, config.dds.discovery, options.dds_profile}};
-  if (resume) {
-    record_resume(run, config, record, options.start.train_episodes);
-  } else {
-    write_run_file(run, config, record);
-  }
+  record_run(run, config, record,
+             resume ? std::optional(options.start.train_episodes) : std::nullopt);
   Collector collector(config, run,
                       CollectorOptions{"swarm", options.episodes, true,
                                        resume ? options.start.train_episodes : -1});
