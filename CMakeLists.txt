@@ -6,7 +6,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(SKYWEAVE_NATIVE "Generate code for this CPU (-march=native): Eigen vectorizes with AVX2/FMA" OFF)
+# The code generation target (-march). Results are a function of the config, the seed and the
+# binary: every CPU that runs one binary gives the same bits (docs/performance.md, "Build
+# targets"), but another target rounds differently (FMA, vector width). x86-64-v3 (AVX2, FMA:
+# Intel since 2013, AMD since 2015) is the release default; native is faster on AVX-512 CPUs and
+# gives that machine's own results; empty = the compiler's default (x86-64, SSE2).
+set(SKYWEAVE_MARCH "" CACHE STRING "-march for the project's code: x86-64-v3, native, ... (empty: compiler default)")
 option(SKYWEAVE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SKYWEAVE_BENCH "Build the Google Benchmark programs in bench/" ON)
 
@@ -23,8 +28,8 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-if(SKYWEAVE_NATIVE)
-  add_compile_options(-march=native)
+if(SKYWEAVE_MARCH)
+  add_compile_options(-march=${SKYWEAVE_MARCH})
 endif()
 if(SKYWEAVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -34,7 +39,7 @@ endif()
 # Warnings as errors for the project's own code; generated IDL code is built without them.
 # -Wrestrict: GCC 12 at -O3 reports false positives on std::string concatenation (GCC bug 105329).
 set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wno-restrict)
-if(SKYWEAVE_NATIVE)
+if(SKYWEAVE_MARCH STREQUAL "native")
   # GCC 12 reports -Wmaybe-uninitialized inside its own avx512fintrin.h when Eigen's AVX-512 code is
   # inlined into ours (a false positive in a system header it still attributes to our file).
   list(APPEND SKYWEAVE_WARNINGS -Wno-maybe-uninitialized)

@@ -4,7 +4,8 @@
 //         than latency x pipes on any current x86 core), widest ISA this build targets;
 //   gemm: a practical ceiling, Eigen's float GEMM on 1024 x 1024 matrices (cache-blocked, what
 //         Eigen can reach when the shapes are kind).
-// Build with -march=native (SKYWEAVE_NATIVE=ON), run on an idle core; take the best of a few runs.
+// Build for x86-64-v3 (AVX2) or -march=native (AVX-512 where the CPU has it), run on an idle
+// core; take the best of a few runs.
 #include <immintrin.h>
 
 #include <Eigen/Core>
@@ -42,7 +43,7 @@ inline float sum(Vec v) {
   return f[0] + f[1] + f[2] + f[3] + f[4] + f[5] + f[6] + f[7];
 }
 #else
-#error "peak_flops needs AVX2+FMA or AVX-512: configure with -DSKYWEAVE_NATIVE=ON"
+#error "peak_flops needs AVX2+FMA or AVX-512: configure with -DSKYWEAVE_MARCH=x86-64-v3 or native"
 #endif
 
 constexpr int kChains = 16;

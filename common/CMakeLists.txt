@@ -41,6 +41,10 @@ add_custom_target(skyweave_build_info
 target_sources(skyweave_version PRIVATE ${build_info_cc})
 add_dependencies(skyweave_version skyweave_build_info)
 
+# The elementary functions of the result path (common/math/elementary.h): compiled without
+# contraction into FMA, so that they are the arithmetic they are written as, whatever the target.
+skyweave_layer(math DIRS math)
+target_compile_options(skyweave_math PRIVATE -ffp-contract=off)
 skyweave_layer(util DIRS util)
 skyweave_layer(model DIRS model)
 skyweave_layer(formation DIRS formation)

@@ -12,7 +12,7 @@ target_compile_options(skyweave_tests PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds GTest::gtest_main)
 # What run.json and --version must say of this build, known here without their code.
 set(expected_build SKYWEAVE_EXPECTED_VERSION="${PROJECT_VERSION}"
-                   SKYWEAVE_EXPECTED_MARCH="$<$<BOOL:${SKYWEAVE_NATIVE}>:native>")
+                   SKYWEAVE_EXPECTED_MARCH="${SKYWEAVE_MARCH}")
 target_compile_definitions(skyweave_tests PRIVATE
   SKYWEAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKYWEAVE_BINARY="$<TARGET_FILE:skyweave>"
@@ -25,6 +25,11 @@ add_test(NAME include_graph
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.sh ${PROJECT_SOURCE_DIR})
 # Every C++ file as .clang-format says.
 add_test(NAME format_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh)
+# Nothing on the result path that rounds differently on another CPU (CPU-dispatched libm calls,
+# approximate instructions).
+add_test(NAME cpu_independent_code
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cpu_independent_code.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR})
 
 # Whole swarms of real processes over real Fast DDS: one at a time (they count processes and
 # shared-memory segments of the machine, and two cores are all there is).

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "common/bo/expected_improvement.h"
+#include "common/math/elementary.h"
 
 namespace skyweave::bo {
 
@@ -49,7 +50,8 @@ BoProposal BoPlanner::propose(const Eigen::Vector2d& current, double reach_radiu
   if (window_.empty()) {
     const double rho = disk.radius * std::sqrt(rng_.uniform());
     const double theta = 2.0 * M_PI * rng_.uniform();
-    const Eigen::Vector2d p = disk.centre + rho * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    const Eigen::Vector2d p =
+        disk.centre + rho * Eigen::Vector2d(math::cos(theta), math::sin(theta));
     return {area.clamp(p), 0.0, 0};
   }
   const Maximum best = maximize_ei(fit(), disk, area, settings_.optimizer, rng_);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/bo/expected_improvement.h"
+#include "common/math/elementary.h"
 
 namespace skyweave::bo {
 
@@ -61,7 +62,7 @@ class Search {
       p = disk_.project({x[0], x[1]});
     } else {
       const double rho = disk_.radius * x[0];
-      p = disk_.centre + rho * Eigen::Vector2d(std::cos(x[1]), std::sin(x[1]));
+      p = disk_.centre + rho * Eigen::Vector2d(math::cos(x[1]), math::sin(x[1]));
     }
     return box_.clamp(p);
   }
@@ -70,7 +71,7 @@ class Search {
     if (param_ == Parameterization::kCartesian) return {p.x(), p.y()};
     const Eigen::Vector2d d = p - disk_.centre;
     const double rho = std::min(1.0, d.norm() / disk_.radius);
-    return {rho, rho > 0.0 ? std::atan2(d.y(), d.x()) : 0.0};
+    return {rho, rho > 0.0 ? math::atan2(d.y(), d.x()) : 0.0};
   }
 
   double evaluate(const double* x) { return evaluate_point(to_point(x)); }
@@ -114,7 +115,7 @@ bool feasible(const Eigen::Vector2d& p, const Disk& disk, const Box& box) {
 Eigen::Vector2d random_point(const Disk& disk, const Box& box, Rng& rng) {
   const double rho = disk.radius * std::sqrt(rng.uniform());
   const double theta = 2.0 * M_PI * rng.uniform();
-  return box.clamp(disk.centre + rho * Eigen::Vector2d(std::cos(theta), std::sin(theta)));
+  return box.clamp(disk.centre + rho * Eigen::Vector2d(math::cos(theta), math::sin(theta)));
 }
 
 void run_nlopt(const Algorithm& algo, const Disk& disk, const Box& box,

@@ -3,16 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/math/elementary.h"
+
 namespace skyweave::bo {
 
 double normal_pdf(double u) {
   // 1 / sqrt(2 pi)
   constexpr double kInvSqrt2Pi = 0.398942280401432677939946;
-  return kInvSqrt2Pi * std::exp(-0.5 * u * u);
+  return kInvSqrt2Pi * math::exp(-0.5 * u * u);
 }
 
 // erfc rather than 1 + erf keeps the lower tail accurate, where EI of unpromising points lives.
-double normal_cdf(double u) { return 0.5 * std::erfc(-u * M_SQRT1_2); }
+double normal_cdf(double u) { return 0.5 * math::erfc(-u * M_SQRT1_2); }
 
 double expected_improvement(double mean, double var, double best, double xi) {
   const double gain = mean - best - xi;

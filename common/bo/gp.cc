@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/math/elementary.h"
+
 namespace skyweave::bo {
 
 GaussianProcess::GaussianProcess(GpParams params)
@@ -31,7 +33,7 @@ GaussianProcess::GaussianProcess(GpParams params, const Points& x, const Eigen::
 
 double GaussianProcess::kernel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   const double ls = params_.length_scale;
-  return std::exp(-(a - b).squaredNorm() / (2.0 * ls * ls));
+  return math::exp(-(a - b).squaredNorm() / (2.0 * ls * ls));
 }
 
 Prediction GaussianProcess::predict(const Eigen::Vector2d& query) const {

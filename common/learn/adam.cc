@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/math/elementary.h"
+
 namespace skyweave::learn {
 
 template <typename T>
@@ -29,13 +31,17 @@ void AdamT<T>::step(Eigen::Ref<Vector> params, const T* grad_data) {
   const T b1 = static_cast<T>(config_.beta1);
   const T b2 = static_cast<T>(config_.beta2);
   // Bias corrections in double: b^t for large t underflows gracefully to 0 there.
-  const T c1 = static_cast<T>(1.0 - std::pow(config_.beta1, static_cast<double>(t_)));
-  const T c2 = static_cast<T>(1.0 - std::pow(config_.beta2, static_cast<double>(t_)));
+  const T c1 = static_cast<T>(1.0 - math::pow(config_.beta1, static_cast<double>(t_)));
+  const T c2 = static_cast<T>(1.0 - math::pow(config_.beta2, static_cast<double>(t_)));
   const T lr = static_cast<T>(config_.lr);
   const T eps = static_cast<T>(config_.eps);
   m_ = b1 * m_ + (T(1) - b1) * g;
   v_ = b2 * v_ + (T(1) - b2) * g.cwiseAbs2();
-  params.array() -= lr * (m_.array() / c1) / ((v_.array() / c2).sqrt() + eps);
+  // Not Eigen's .sqrt(): for float vectors it takes the CPU's approximate reciprocal square root
+  // (vrsqrtps) and a Newton step, and that approximation differs between CPU makers, so training
+  // would too. std::sqrt is the exact IEEE square root on every CPU (and still vectorizes).
+  params.array() -= lr * (m_.array() / c1) /
+                    ((v_.array() / c2).unaryExpr([](T v) { return std::sqrt(v); }) + eps);
 }
 
 template class AdamT<float>;

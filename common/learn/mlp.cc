@@ -6,14 +6,32 @@
 #include "common/learn/mlp.h"
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
+#include "common/math/elementary.h"
+
 namespace skyweave::learn {
+namespace {
+
+// Eigen cuts the inner dimension of a matrix product into blocks sized from the CPU's caches,
+// read by cpuid on first use (48 KiB of L1 data cache here, 32 KiB on many others): a block
+// boundary changes the order of the sums, so a product over a batch wider than a block would
+// round differently on another CPU. Fixed sizes make the order a function of the shapes alone.
+// Eigen keeps them in a process-wide variable, hence once per process.
+void use_fixed_product_blocking() {
+  static std::once_flag once;
+  std::call_once(once, [] { Eigen::setCpuCacheSizes(32 * 1024, 1024 * 1024, 8 * 1024 * 1024); });
+}
+
+}  // namespace
 
 template <typename T>
 MlpT<T>::MlpT(std::vector<int> sizes, Output output) : sizes_(std::move(sizes)), output_(output) {
+  use_fixed_product_blocking();
   if (sizes_.size() < 2) throw std::invalid_argument("Mlp: need at least {in, out} layer sizes");
   Eigen::Index total = 0;
   for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
@@ -93,7 +111,13 @@ const typename MlpT<T>::Matrix& MlpT<T>::forward(const ConstInput& x, Workspace&
     if (l < last) {
       a = a.cwiseMax(T(0));
     } else if (output_ == Output::kTanh) {
-      a = a.array().tanh();
+      // float: Eigen's own rational tanh; double (the gradient checks): the C library's would
+      // depend on the CPU (common/math/elementary.h).
+      if constexpr (std::is_same_v<T, double>) {
+        a = a.unaryExpr([](double v) { return math::tanh(v); });
+      } else {
+        a = a.array().tanh();
+      }
     }
   }
   return ws.activation[last];

@@ -13,7 +13,9 @@ struct Vec2 {
   friend Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
   friend Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
   friend bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
-  double norm() const { return std::hypot(x, y); }
+  // Not std::hypot: the C library's is chosen by the CPU at load time (common/math/elementary.h);
+  // a square root is exact arithmetic, and no coordinate of the area comes near overflow.
+  double norm() const { return std::sqrt(x * x + y * y); }
 };
 
 // 3-D distance between two points at heights ha and hb above their projections a and b.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/math/elementary.h"
+
 namespace skyweave {
 
 double NodePositions::distance_sq(int a, int b) const {
@@ -23,14 +25,14 @@ NodePositions node_positions(const Scenario& s, const std::vector<Vec2>& uav_pos
 namespace {
 double path_gain(const Scenario& s, const RadioConstants& rc, double distance_m) {
   return rc.beta0 *
-         std::pow(std::max(distance_m, s.radio.near_field_m), -s.radio.path_loss_exponent);
+         math::pow(std::max(distance_m, s.radio.near_field_m), -s.radio.path_loss_exponent);
 }
 // beta0 d^-alpha from the squared distance; the paper's alpha = 2 needs neither sqrt nor pow,
 // which is most of the cost of the O(N^2 K) interference sum.
 double path_gain_sq(const Scenario& s, const RadioConstants& rc, double distance_sq) {
   const double alpha = s.radio.path_loss_exponent;
   distance_sq = std::max(distance_sq, s.radio.near_field_m * s.radio.near_field_m);
-  return alpha == 2.0 ? rc.beta0 / distance_sq : rc.beta0 * std::pow(distance_sq, -0.5 * alpha);
+  return alpha == 2.0 ? rc.beta0 / distance_sq : rc.beta0 * math::pow(distance_sq, -0.5 * alpha);
 }
 }  // namespace
 
@@ -40,13 +42,13 @@ double snr(const Scenario& s, const RadioConstants& rc, double tx_power_w, doubl
 
 double g2u_rate_bps(const Scenario& s, const RadioConstants& rc, Vec2 uav, Vec2 gu) {
   const double d = distance_3d(uav, s.uavs.altitude_m, gu, 0.0);
-  return s.radio.bandwidth_hz * std::log2(1.0 + snr(s, rc, rc.gu_tx_w, d));
+  return s.radio.bandwidth_hz * math::log2(1.0 + snr(s, rc, rc.gu_tx_w, d));
 }
 
 double single_channel_rate_bps(const Scenario& s, const RadioConstants& rc,
                                const NodePositions& nodes, int sender, int receiver) {
   const double d = nodes.distance(sender, receiver);
-  return s.radio.bandwidth_hz * std::log2(1.0 + snr(s, rc, rc.uav_tx_w, d));
+  return s.radio.bandwidth_hz * math::log2(1.0 + snr(s, rc, rc.uav_tx_w, d));
 }
 
 std::vector<double> link_rates_bps(const Scenario& s, const RadioConstants& rc,
@@ -69,7 +71,7 @@ std::vector<double> link_rates_bps(const Scenario& s, const RadioConstants& rc,
         interference +=
             rc.uav_tx_w / channel_count(lm.channels) * path_gain_sq(s, rc, nodes.distance_sq(m, j));
       }
-      rates[i - 1] += s.radio.bandwidth_hz * std::log2(1.0 + signal / (rc.noise_w + interference));
+      rates[i - 1] += s.radio.bandwidth_hz * math::log2(1.0 + signal / (rc.noise_w + interference));
     }
   }
   return rates;

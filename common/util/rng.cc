@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/math/elementary.h"
+
 namespace skyweave {
 namespace {
 
@@ -46,7 +48,7 @@ double Rng::normal() {
   // 1 - uniform() lies in (0, 1], so the logarithm is finite.
   const double u1 = 1.0 - uniform();
   const double u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  return std::sqrt(-2.0 * math::log(u1)) * math::cos(2.0 * M_PI * u2);
 }
 
 std::uint64_t Rng::below(std::uint64_t n) {

@@ -19,8 +19,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_skyweave(const std::string& args) {
-  const std::string cmd = std::string(SKYWEAVE_BINARY) + " " + args + " 2>&1";
+// `env` is prepended to the command line as the shell reads it: "NAME=VALUE ..." for the child.
+inline CommandResult run_skyweave(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + std::string(SKYWEAVE_BINARY) + " " + args + " 2>&1";
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;
