@@ -44,3 +44,9 @@ target_compile_definitions(skyweave_swarm_tests PRIVATE
 add_dependencies(skyweave_swarm_tests skyweave skyweave_rogue)
 gtest_discover_tests(skyweave_swarm_tests
   PROPERTIES ENVIRONMENT "${test_env}" RUN_SERIAL TRUE TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+# Several hosts without multicast: network namespaces as hosts joined by a bridge, discovery
+# through fast-discovery-server, the results byte-identical to a sim of this build (needs root).
+add_test(NAME multihost_smoke
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/multihost-smoke.sh $<TARGET_FILE_DIR:skyweave>)
+set_tests_properties(multihost_smoke PROPERTIES ENVIRONMENT "${test_env}" RUN_SERIAL TRUE TIMEOUT 900)
