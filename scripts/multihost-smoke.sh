@@ -139,12 +139,12 @@ for h in "${hosts[@]}"; do
   ip -n "$ns" link set eth0 up
   # As on a LAN with a default route: multicast could go out if nothing dropped it.
   ip -n "$ns" route add 224.0.0.0/4 dev eth0
-  ip netns exec "$ns" nft -f - <<'EOF'
+  ip netns exec "$ns" nft -f - <<EOF
 table inet skyweave_mh {
   chain out {
     type filter hook output priority 0; policy accept;
     ip daddr 224.0.0.0/4 counter drop comment "multicast"
-    ip daddr 10.77.0.0/24 meta l4proto udp counter accept comment "unicast"
+    ip daddr 10.77.0.0/24 ip daddr != ${addr[$h]} meta l4proto udp counter accept comment "unicast"
   }
   chain in {
     type filter hook input priority 0; policy accept;
