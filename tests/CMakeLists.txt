@@ -9,7 +9,7 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 list(FILTER test_sources EXCLUDE REGEX "/swarm/")
 add_executable(skyweave_tests ${test_sources})
 target_compile_options(skyweave_tests PRIVATE ${SKYWEAVE_WARNINGS})
-target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds GTest::gtest_main)
+target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds skyweave_app GTest::gtest_main)
 # What run.json and --version must say of this build, known here without their code.
 set(expected_build SKYWEAVE_EXPECTED_VERSION="${PROJECT_VERSION}"
                    SKYWEAVE_EXPECTED_MARCH="$<$<BOOL:${SKYWEAVE_NATIVE}>:native>")
