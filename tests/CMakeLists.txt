@@ -26,6 +26,13 @@ add_test(NAME include_graph
 # Every C++ file as .clang-format says.
 add_test(NAME format_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh)
 
+# The docker-compose experiment for real (docs/deployment.md): a private Docker daemon in a network
+# namespace of its own, the image, a 3-UAV run equal to sim, nothing left behind. Alone: it builds
+# the release binaries and runs containers. About 1 min once built (7 more for a release build from
+# nothing, 1-2 more for a first debootstrap): the timeout leaves room for a slow mirror.
+add_test(NAME compose_smoke COMMAND ${PROJECT_SOURCE_DIR}/scripts/compose-smoke.sh)
+set_tests_properties(compose_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 2400)
+
 # Whole swarms of real processes over real Fast DDS: one at a time (they count processes and
 # shared-memory segments of the machine, and two cores are all there is).
 add_executable(skyweave_rogue tools/rogue.cc)
