@@ -7,11 +7,11 @@
 #
 #   scripts/compose-smoke.sh
 #
-# Installs docker.io, docker-compose and debootstrap if missing. Touches nothing of the host's
-# network namespace (the daemon's bridges live in its own) and leaves nothing behind, also on
-# failure: no container, network, volume, daemon, mount, namespace or temporary folder (a run
-# killed outright leaves them to the next run, which removes them first). Exit 0 when the results
-# are equal; 1 with the reason otherwise.
+# Installs docker.io, docker-compose, debootstrap and iproute2 (ip netns) if missing. Touches
+# nothing of the host's network namespace (the daemon's bridges live in its own) and leaves nothing
+# behind, also on failure: no container, network, volume, daemon, mount, namespace or temporary
+# folder (a run killed outright leaves them to the next run, which removes them first). Exit 0
+# when the results are equal; 1 with the reason otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -25,7 +25,7 @@ die() {
 
 # --- the packages ---------------------------------------------------------------------------
 missing=()
-for p in docker.io docker-compose debootstrap; do
+for p in docker.io docker-compose debootstrap iproute2; do
   [[ $(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true) == "install ok installed" ]] ||
     missing+=("$p")
 done
