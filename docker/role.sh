@@ -50,7 +50,12 @@ case $role in
   env) exec skyweave-env $common ;;
   bs) exec skyweave-bs $common --checkpoint-dir "$run_dir/checkpoints" ;;
   uav) exec skyweave-uav $common --id auto --policy "${POLICY:-hover}" ;;
-  collector) exec skyweave collect $common --out "$run_dir" ;;
+  collector)
+    # The collector alone checks it: the others would see the directory it has just made.
+    [ -z "$(ls -A "$run_dir" 2>/dev/null)" ] ||
+      fail "RUN_ID='$RUN_ID': $run_dir is in the volume already (an earlier run): give a new RUN_ID, or remove the volume (docker-compose down -v)"
+    exec skyweave collect $common --out "$run_dir"
+    ;;
   discovery)
     if [ -z "${DISCOVERY_SERVER-}" ]; then
       echo "discovery: not used (DISCOVERY_SERVER is empty: the roles use simple discovery)"
