@@ -17,6 +17,10 @@ bool is_separator(char c) { return c == '_' || c == '-'; }
 // A positive integer written plainly (no sign, no leading zero), or 0.
 int plain_positive(std::string_view digits) {
   if (digits.empty() || digits.size() > 9 || digits.front() == '0') return 0;
+  // from_chars would take a minus sign.
+  for (const char c : digits) {
+    if (c < '0' || c > '9') return 0;
+  }
   int value = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   return error == std::errc{} && end == digits.data() + digits.size() ? value : 0;
