@@ -9,7 +9,7 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 list(FILTER test_sources EXCLUDE REGEX "/swarm/")
 add_executable(skyweave_tests ${test_sources})
 target_compile_options(skyweave_tests PRIVATE ${SKYWEAVE_WARNINGS})
-target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds GTest::gtest_main)
+target_link_libraries(skyweave_tests PRIVATE skyweave_launcher skyweave_dds skyweave_app GTest::gtest_main)
 # What run.json and --version must say of this build, known here without their code.
 set(expected_build SKYWEAVE_EXPECTED_VERSION="${PROJECT_VERSION}"
                    SKYWEAVE_EXPECTED_MARCH="${SKYWEAVE_MARCH}")
@@ -30,6 +30,13 @@ add_test(NAME format_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh)
 add_test(NAME cpu_independent_code
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cpu_independent_code.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR})
+
+# The docker-compose experiment for real (docs/deployment.md): a private Docker daemon in a network
+# namespace of its own, the image, a 3-UAV run equal to sim, nothing left behind. Alone: it builds
+# the release binaries and runs containers. About 1 min once built (7 more for a release build from
+# nothing, 1-2 more for a first debootstrap): the timeout leaves room for a slow mirror.
+add_test(NAME compose_smoke COMMAND ${PROJECT_SOURCE_DIR}/scripts/compose-smoke.sh)
+set_tests_properties(compose_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 2400)
 
 # Whole swarms of real processes over real Fast DDS: one at a time (they count processes and
 # shared-memory segments of the machine, and two cores are all there is).
