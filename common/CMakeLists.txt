@@ -50,6 +50,8 @@ skyweave_layer(model DIRS model)
 skyweave_layer(formation DIRS formation)
 skyweave_layer(learn DIRS learn)
 target_link_libraries(skyweave_learn PUBLIC Eigen3::Eigen)
+# errno is never read: std::sqrt may then be the vector instruction alone (Adam's update).
+target_compile_options(skyweave_learn PRIVATE -fno-math-errno)
 skyweave_layer(bo DIRS bo)
 # The EI maximizer: NLopt's C++ header wraps the C library (no NLopt::nlopt_cxx is exported).
 target_link_libraries(skyweave_bo PUBLIC Eigen3::Eigen NLopt::nlopt)

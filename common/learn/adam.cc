@@ -39,9 +39,14 @@ void AdamT<T>::step(Eigen::Ref<Vector> params, const T* grad_data) {
   v_ = b2 * v_ + (T(1) - b2) * g.cwiseAbs2();
   // Not Eigen's .sqrt(): for float vectors it takes the CPU's approximate reciprocal square root
   // (vrsqrtps) and a Newton step, and that approximation differs between CPU makers, so training
-  // would too. std::sqrt is the exact IEEE square root on every CPU (and still vectorizes).
-  params.array() -= lr * (m_.array() / c1) /
-                    ((v_.array() / c2).unaryExpr([](T v) { return std::sqrt(v); }) + eps);
+  // would too. std::sqrt is the exact IEEE square root on every CPU; as a plain loop (and without
+  // errno, common/CMakeLists.txt) GCC vectorizes it, where Eigen's unaryExpr stays scalar.
+  T* p = params.data();
+  const T* m = m_.data();
+  const T* v = v_.data();
+  for (Eigen::Index i = 0; i < params.size(); ++i) {
+    p[i] -= lr * (m[i] / c1) / (std::sqrt(v[i] / c2) + eps);
+  }
 }
 
 template class AdamT<float>;
