@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/math/elementary.h"
+#include "common/util/eigen_blocking.h"
 
 namespace skyweave::bo {
 
@@ -15,6 +16,7 @@ GaussianProcess::GaussianProcess(GpParams params, const Points& x, const Eigen::
     : params_(params), x_(x), y_(y), best_y_(-std::numeric_limits<double>::infinity()) {
   assert(x.rows() == y.size());
   assert(params.length_scale > 0.0 && params.noise >= 0.0);
+  use_fixed_product_blocking();  // the blocked Cholesky of a wide window
   const Eigen::Index n = x.rows();
   Eigen::MatrixXd k(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {

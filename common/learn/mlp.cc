@@ -6,28 +6,15 @@
 #include "common/learn/mlp.h"
 
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
 
 #include "common/math/elementary.h"
+#include "common/util/eigen_blocking.h"
 
 namespace skyweave::learn {
-namespace {
-
-// Eigen cuts the inner dimension of a matrix product into blocks sized from the CPU's caches,
-// read by cpuid on first use (48 KiB of L1 data cache here, 32 KiB on many others): a block
-// boundary changes the order of the sums, so a product over a batch wider than a block would
-// round differently on another CPU. Fixed sizes make the order a function of the shapes alone.
-// Eigen keeps them in a process-wide variable, hence once per process.
-void use_fixed_product_blocking() {
-  static std::once_flag once;
-  std::call_once(once, [] { Eigen::setCpuCacheSizes(32 * 1024, 1024 * 1024, 8 * 1024 * 1024); });
-}
-
-}  // namespace
 
 template <typename T>
 MlpT<T>::MlpT(std::vector<int> sizes, Output output) : sizes_(std::move(sizes)), output_(output) {
