@@ -1,15 +1,22 @@
-# fastddsgen turns every idl/*.idl into C++ types at build time, into the build tree only.
+# fastddsgen turns every idl/*.idl into C++ types at build time, into the build tree only, with
+# their XTypes type objects (-typeobject) so that the writers and readers announce their types in
+# discovery for tools that discover types instead of compiling the IDL. fastddsgen 2.3 makes every
+# sample's constructor register the type objects again (a mutex and several map lookups per
+# sample, 1024 nested rows in a Metrics sample); the sed line removes that call and the DDS adapter
+# registers each type once (common/transport/dds/type_table.cc).
 file(GLOB SKYWEAVE_IDL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/skyweave/msg)
 set(gen_sources)
 foreach(idl ${SKYWEAVE_IDL})
   get_filename_component(name ${idl} NAME_WE)
   set(outputs ${gen_dir}/${name}.h ${gen_dir}/${name}.cxx
-              ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
+              ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx
+              ${gen_dir}/${name}TypeObject.h ${gen_dir}/${name}TypeObject.cxx)
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
-    COMMAND ${FASTDDSGEN} -replace -d ${gen_dir} ${idl}
+    COMMAND ${FASTDDSGEN} -typeobject -replace -d ${gen_dir} ${idl}
+    COMMAND sed -i -e "/^ *register${name}Types();$/d" ${gen_dir}/${name}.cxx
     DEPENDS ${idl}
     COMMENT "fastddsgen ${name}.idl"
     VERBATIM)

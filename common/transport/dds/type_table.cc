@@ -15,6 +15,18 @@
 #include "skyweave/msg/ReadyPubSubTypes.h"
 #include "skyweave/msg/SlotPubSubTypes.h"
 #include "skyweave/msg/StatusPubSubTypes.h"
+// The XTypes type objects (fastddsgen -typeobject); these headers say `using namespace
+// eprosima::fastrtps::types`, so they stay in this file.
+#include "skyweave/msg/ActionTypeObject.h"
+#include "skyweave/msg/ExperienceTypeObject.h"
+#include "skyweave/msg/FormationTypeObject.h"
+#include "skyweave/msg/MetricsTypeObject.h"
+#include "skyweave/msg/ObservationTypeObject.h"
+#include "skyweave/msg/PolicyTypeObject.h"
+#include "skyweave/msg/ProposalTypeObject.h"
+#include "skyweave/msg/ReadyTypeObject.h"
+#include "skyweave/msg/SlotTypeObject.h"
+#include "skyweave/msg/StatusTypeObject.h"
 
 namespace skyweave::dds {
 
@@ -100,9 +112,40 @@ constexpr std::array<Entry, sizeof...(I)> table(std::index_sequence<I...>) {
 
 constexpr auto kTable = table(std::make_index_sequence<kTopicCount>());
 
+// Fast DDS puts a type's object into the discovery data of its writers and readers when the
+// process-wide TypeObjectFactory knows it by the type's name; the generated code would register it
+// from every sample's constructor (idl/CMakeLists.txt removes that), so it is done here, once per
+// process, before the first type support exists. Registering twice would be harmless too.
+void register_type_objects() {
+  static const bool registered = [] {
+    registerActionTypes();
+    registerExperienceTypes();
+    registerFormationTypes();
+    registerMetricsTypes();
+    registerObservationTypes();
+    registerPolicyTypes();
+    registerProposalTypes();
+    registerReadyTypes();
+    registerSlotTypes();
+    registerStatusTypes();
+    return true;
+  }();
+  (void)registered;
+}
+
 }  // namespace
 
-fdds::TopicDataType* make_type(Topic kind) { return kTable[static_cast<int>(kind)].make(); }
+fdds::TopicDataType* make_type(Topic kind) {
+  register_type_objects();
+  fdds::TopicDataType* type = kTable[static_cast<int>(kind)].make();
+  announce_type_object_only(*type);
+  return type;
+}
+
+void announce_type_object_only(fdds::TopicDataType& type) {
+  type.auto_fill_type_object(true);
+  type.auto_fill_type_information(false);
+}
 TakeFn take_function(Topic kind) { return kTable[static_cast<int>(kind)].take; }
 
 }  // namespace skyweave::dds
