@@ -1,5 +1,6 @@
 #include "launcher/swarm_run.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -110,6 +111,13 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
                          RunDds{config.dds.domain, config.dds.discovery, options.dds_profile}};
   record_run(run, config, record,
              resume ? std::optional(options.start.train_episodes) : std::nullopt);
+  // What another DDS program needs to join (run.json has it too); one line, before any child.
+  spdlog::info("swarm: run {} on DDS domain {}, discovery {}{}", run_id, config.dds.domain,
+               config.dds.discovery,
+               config.dds.extra_readers > 0
+                   ? ", waiting for " + std::to_string(config.dds.extra_readers) +
+                         " extra reader(s) before the first slot"
+                   : std::string());
   Collector collector(config, run,
                       CollectorOptions{"swarm", options.episodes, true,
                                        resume ? options.start.train_episodes : -1});

@@ -45,6 +45,10 @@ struct DdsConfig {
   // exchanges samples with, on fixed ports (common/transport/topology.h discovery_peers);
   // auto: hubs for the processes `skyweave swarm` starts (one host), simple otherwise.
   std::string discovery = "auto";
+  // Participants that are not the run's own processes (a recorder, another vendor's subscriber)
+  // whose readers every writer of the run must have matched before the first slot
+  // (docs/protocol.md, "Extra readers"); 0 = wait for the run's own processes only.
+  int extra_readers = 0;
 };
 
 // What the UAVs run and what the BS learns (`learn.algo`, or `--algo`; docs/learning.md).

@@ -303,6 +303,10 @@ std::vector<SchemaEntry> build_schema() {
       {"dds.discovery_server", "string", "\"\"", "", "HOST:PORT with PORT in [1, 65535], or empty",
        "Fast DDS discovery server; empty = simple discovery", read_discovery_server,
        [](const Config& c) { return text_node(c.dds.discovery_server); }},
+      integer("dds.extra_readers", SKYWEAVE_FIELD(dds.extra_readers), "0", "participants",
+              Range::closed(0, 64),
+              "participants besides the run's processes (recorders, other DDS programs) whose "
+              "readers every writer of the run waits for before the first slot"),
   };
   for (SchemaEntry& entry : learn_schema()) schema.push_back(std::move(entry));
   return schema;

@@ -63,6 +63,7 @@ TEST(Config, EmptyMapGivesSpecDefaults) {
   EXPECT_EQ(c.clock.mode, ClockMode::kLockstep);
   EXPECT_TRUE(c.waypoints.empty());
   EXPECT_EQ(c.dds.discovery_server, "");
+  EXPECT_EQ(c.dds.extra_readers, 0);
 }
 
 TEST(Config, SchemaDefaultsEqualScenarioStructDefaults) {
@@ -271,6 +272,11 @@ TEST(Config, OutOfRangeNamesAllowedRange) {
             "config error: s.yaml:4: episode.slots: 0 is out of range (allowed: [1, 1000000])");
   EXPECT_EQ(error_of("dds:\n  domain: 233\n"),
             "config error: s.yaml:2: dds.domain: 233 is out of range (allowed: [0, 232])");
+  EXPECT_EQ(error_of("dds:\n  extra_readers: 65\n"),
+            "config error: s.yaml:2: dds.extra_readers: 65 is out of range (allowed: [0, 64])");
+  EXPECT_EQ(error_of("dds:\n  extra_readers: -1\n"),
+            "config error: s.yaml:2: dds.extra_readers: -1 is out of range (allowed: [0, 64])");
+  EXPECT_EQ(parse_config("dds: {extra_readers: 2}", "s.yaml").dds.extra_readers, 2);
   EXPECT_EQ(error_of("slot:\n  sense_s: 0\n"),
             "config error: s.yaml:2: slot.sense_s: 0 is out of range (allowed: > 0)");
   EXPECT_EQ(error_of("slot:\n  fly_s: 0\n"), "");  // fly_s may be 0 (a hovering scenario)

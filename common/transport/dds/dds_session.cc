@@ -3,7 +3,9 @@
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -17,6 +19,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -69,10 +73,69 @@ class ReaderListener : public fdds::DataReaderListener {
   SampleFn on_sample_;
 };
 
+// The user data of every participant discovered, by GUID prefix: a matched reader's GUID prefix is
+// its participant's, so the start-up barrier can tell the run's own readers from a recorder's.
+class ParticipantDirectory : public fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const auto& data = info.info;
+    std::lock_guard lock(mutex_);
+    if (info.status == Info::DISCOVERED_PARTICIPANT ||
+        info.status == Info::CHANGED_QOS_PARTICIPANT) {
+      const auto& bytes = data.m_userData.data_vec();
+      user_data_[data.m_guid.guidPrefix] = std::string(bytes.begin(), bytes.end());
+    } else {
+      user_data_.erase(data.m_guid.guidPrefix);
+    }
+  }
+
+  // nullopt: not discovered (yet).
+  std::optional<std::string> user_data(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const {
+    std::lock_guard lock(mutex_);
+    const auto it = user_data_.find(prefix);
+    if (it == user_data_.end()) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> user_data_;
+};
+
+// The readers a writer has matched, by GUID. Fast DDS 2.9 does not implement
+// DataWriter::get_matched_subscriptions (RETCODE_UNSUPPORTED), but reports every match and unmatch
+// with the reader's handle.
+class MatchedReaderSet : public fdds::DataWriterListener {
+ public:
+  void on_publication_matched(fdds::DataWriter*,
+                              const fdds::PublicationMatchedStatus& status) override {
+    const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
+    std::lock_guard lock(mutex_);
+    if (status.current_count_change > 0) {
+      guids_.insert(guid);
+    } else if (status.current_count_change < 0) {
+      guids_.erase(guid);
+    }
+  }
+
+  std::vector<eprosima::fastrtps::rtps::GUID_t> guids() const {
+    std::lock_guard lock(mutex_);
+    return {guids_.begin(), guids_.end()};
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<eprosima::fastrtps::rtps::GUID_t> guids_;
+};
+
 struct Writer {
   fdds::DataWriter* writer;
   Topic kind;
   std::string topic;
+  std::unique_ptr<MatchedReaderSet> matched;
 };
 
 struct Reader {
@@ -85,6 +148,7 @@ struct Reader {
 
 struct DdsSession::Impl {
   DdsConfig dds;
+  ParticipantDirectory directory;  // outlives the participant, which calls it
   fdds::DomainParticipant* participant = nullptr;
   // One publisher and one subscriber per partition, "" (the default partition) made first.
   std::map<std::string, fdds::Publisher*> publishers;
@@ -151,6 +215,7 @@ struct DdsSession::Impl {
   void destroy() {
     if (participant == nullptr) return;
     for (auto& r : readers) r.reader->set_listener(nullptr);
+    for (auto& w : writers) w.writer->set_listener(nullptr);
     participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
     participant = nullptr;
@@ -166,7 +231,10 @@ DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
   fdds::DomainParticipantQos qos = default_participant_qos(profile_file);
   apply_participant_qos(qos, dds, who, hubs);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(dds.domain), qos);
+  // No status of the mask: the directory hears of participants only (on_participant_discovery
+  // is not a status), and every entity's statuses stay with its own listener or none.
+  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(dds.domain), qos,
+                                                   &impl_->directory, fdds::StatusMask::none());
   if (impl_->participant == nullptr) {
     throw std::runtime_error("dds: cannot create a participant on domain " +
                              std::to_string(dds.domain) + " with transport " + dds.transport +
@@ -189,9 +257,11 @@ DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& top
   fdds::Publisher* publisher = impl_->publisher(partition);
   fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   apply_writer_qos(qos, kind, impl_->dds);
-  fdds::DataWriter* writer = publisher->create_datawriter(impl_->topic(kind, topic), qos);
+  auto matched = std::make_unique<MatchedReaderSet>();
+  fdds::DataWriter* writer = publisher->create_datawriter(
+      impl_->topic(kind, topic), qos, matched.get(), fdds::StatusMask::publication_matched());
   if (writer == nullptr) throw std::runtime_error("dds: cannot create a writer on " + topic);
-  impl_->writers.push_back({writer, kind, topic});
+  impl_->writers.push_back({writer, kind, topic, std::move(matched)});
   return static_cast<EndpointId>(impl_->writers.size() - 1);
 }
 
@@ -245,6 +315,24 @@ int DdsSession::matched_readers(EndpointId writer) const {
   return status.current_count;
 }
 
+DdsSession::MatchedReaders DdsSession::matched_readers_by_run(EndpointId writer,
+                                                              const std::string& run_id) const {
+  const auto& own = impl_->participant->guid().guidPrefix;
+  const std::string tag = "run_id=" + run_id + ";";
+  MatchedReaders counts;
+  for (const auto& guid : impl_->writers.at(writer).matched->guids()) {
+    const auto& prefix = guid.guidPrefix;
+    if (prefix == own) {
+      counts.run += 1;
+      continue;
+    }
+    const std::optional<std::string> user_data = impl_->directory.user_data(prefix);
+    if (!user_data) continue;
+    (user_data->rfind(tag, 0) == 0 ? counts.run : counts.extra) += 1;
+  }
+  return counts;
+}
+
 int DdsSession::matched_writers(EndpointId reader) const {
   fdds::SubscriptionMatchedStatus status;
   impl_->readers.at(reader).reader->get_subscription_matched_status(status);
@@ -263,6 +351,11 @@ std::vector<double> DdsSession::hop_latency_us(Topic kind) const {
     all.insert(all.end(), mine.begin(), mine.end());
   }
   return all;
+}
+
+bool DdsSession::acknowledged(EndpointId writer) const {
+  return impl_->writers.at(writer).writer->wait_for_acknowledgments(
+             eprosima::fastrtps::Duration_t(0, 0)) == ReturnCode_t::RETCODE_OK;
 }
 
 bool DdsSession::wait_for_acknowledgments(std::chrono::milliseconds timeout) {

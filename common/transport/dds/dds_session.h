@@ -45,12 +45,24 @@ class DdsSession {
   void write(EndpointId writer, const Message& m);
 
   int matched_readers(EndpointId writer) const;
+  // The readers `writer` matched, by whose they are: `run` those of participants whose user data
+  // says they belong to `run_id` (this process's own readers included), `extra` those of any
+  // other participant discovered (a recorder, another vendor's subscriber). A reader whose
+  // participant has not been seen yet counts as neither.
+  struct MatchedReaders {
+    int run = 0;
+    int extra = 0;
+  };
+  MatchedReaders matched_readers_by_run(EndpointId writer, const std::string& run_id) const;
   int matched_writers(EndpointId reader) const;
   const std::string& topic_of(EndpointId writer) const;
 
   // One-way latencies (µs, writer's write to this process's take, CLOCK_REALTIME on both sides)
   // of the samples the readers of `kind` took: a uniform sample of at most 4096 per reader.
   std::vector<double> hop_latency_us(Topic kind) const;
+
+  // Whether every reader `writer` matched acknowledged every sample it wrote (no waiting).
+  bool acknowledged(EndpointId writer) const;
 
   // Waits, at most `timeout` in total, until every matched reader acknowledged every sample.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout);

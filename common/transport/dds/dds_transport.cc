@@ -227,11 +227,16 @@ class Runner {
       // expectations do not.
       const std::string mine =
           readers_[k] >= 0 ? read_partition(topology_, me(), t) : std::string();
+      // Readers are told apart by their participant's user data: a recorder (or a rogue) must
+      // not stand in for a process of the run that has not matched yet.
       int own = 0;
       for (const auto& o : outlets_.of(t)) {
         const int self_match = readers_[k] >= 0 && o.route.partition == mine ? 1 : 0;
         own = std::max(own, self_match);
-        check(session_.matched_readers(o.writer) - self_match, o.route.readers, "readers");
+        const auto matched = session_.matched_readers_by_run(o.writer, options_.run_id);
+        check(matched.run - self_match, o.route.readers, "readers");
+        // dds.extra_readers: every writer, the ready protocol's too, must reach the recorders.
+        check(matched.extra, options_.dds.extra_readers, "extra readers");
       }
       if (readers_[k] >= 0) {
         check(session_.matched_writers(readers_[k]) - own,
@@ -253,7 +258,7 @@ class Runner {
     }
     bool self_ready = false;
     const auto give_up = SteadyClock::now() + to_duration(options_.discovery_timeout_s);
-    while (!self_ready || !waiting.empty()) {
+    while (!self_ready || !waiting.empty() || !ready_acknowledged(self_ready)) {
       if (!self_ready && (!am_hub || waiting.empty()) && endpoints_matched(nullptr)) {
         msg::Ready ready;
         ready.run_id(options_.run_id);
@@ -273,13 +278,30 @@ class Runner {
           backlog_.push_back(std::move(*m));
         }
       }
-      if (SteadyClock::now() >= give_up && (!self_ready || !waiting.empty())) {
-        throw std::runtime_error(discovery_error(waiting));
+      if (SteadyClock::now() >= give_up &&
+          (!self_ready || !waiting.empty() || !ready_acknowledged(self_ready))) {
+        throw std::runtime_error(discovery_error(waiting, self_ready));
       }
     }
   }
 
-  std::string discovery_error(const std::set<std::string>& waiting) const {
+  // With dds.extra_readers, whether every reader of this process's Ready (the launcher's and the
+  // extra readers') acknowledged it. A matched reader may not know the writer yet (discovery is
+  // two one-way announcements): Cyclone DDS, say, drops samples of a writer it has not discovered
+  // and, for a volatile reader, everything before the first heartbeat it sees. Each participant
+  // announces its writers in the order it creates them, the ready writer last (the last topic),
+  // so a reader that acknowledged the Ready sample has discovered every writer of this process,
+  // and the role, started only then, writes nothing it would drop.
+  bool ready_acknowledged(bool self_ready) const {
+    if (options_.dds.extra_readers == 0) return true;
+    if (!self_ready) return false;
+    for (const auto& o : outlets_.of(Topic::kReady)) {
+      if (!session_.acknowledged(o.writer)) return false;
+    }
+    return true;
+  }
+
+  std::string discovery_error(const std::set<std::string>& waiting, bool self_ready) const {
     std::string names;
     for (const auto& p : topology_) {  // topology order, not alphabetical: "uav 2" before "uav 10"
       if (waiting.count(p.name)) names += (names.empty() ? "" : ", ") + p.name;
@@ -289,6 +311,10 @@ class Runner {
     std::string text = "discovery: after " + seconds_text(options_.discovery_timeout_s) +
                        " s still waiting for " + (names.empty() ? "no Ready" : names);
     if (!unmatched.empty()) text += "; " + options_.self + " unmatched: " + unmatched;
+    if (self_ready && !ready_acknowledged(self_ready)) {
+      text += "; the Ready of " + options_.self + " is not acknowledged by all its " +
+              std::to_string(options_.dds.extra_readers) + " extra reader(s)";
+    }
     return text;
   }
 

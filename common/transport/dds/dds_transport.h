@@ -2,10 +2,14 @@
 // process gets one DomainParticipant on `dds.domain`, one writer per topic the topology says it
 // publishes and one reader per topic it subscribes, with the QoS of qos.h.
 //
-// Start-up ("ready protocol"): when every writer matched as many readers as the topology expects
-// (expected_readers) and every reader as many writers (expected_writers), the process publishes
+// Start-up ("ready protocol"): when every writer matched as many readers of the run's processes as
+// the topology expects (expected_readers), every writer also `dds.extra_readers` readers of other
+// participants (recorders: a participant whose user data does not carry this run's id), and every
+// reader as many writers (expected_writers), the process publishes
 // msg::Ready{run_id, self} on skyweave/ready (transient local). Role::start is called once a Ready
-// of this run_id has arrived from every other participant of the topology. Ready samples are
+// of this run_id has arrived from every other participant of the topology (and, with extra
+// readers, once every reader of its own Ready acknowledged it: then they know all its writers,
+// dds_transport.cc ready_acknowledged). Ready samples are
 // consumed here; the role never sees them. Samples taken before start are kept and delivered
 // right after it.
 //
