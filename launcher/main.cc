@@ -1,7 +1,7 @@
 // `skyweave`: the launcher. Subcommands: sim (one process, no DDS), swarm (one process per role
-// over Fast DDS), collect, bench, bo, config, plot, experiment; each declared in its own file
-// (command.h). Exit codes: 0 done, 1 runtime failure, 2 bad command line or configuration (nothing
-// written).
+// over Fast DDS), collect, record, bench, bo, config, plot, experiment; each declared in its own
+// file (command.h). Exit codes: 0 done, 1 runtime failure, 2 bad command line or configuration
+// (nothing written).
 #include <spdlog/cfg/env.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -19,6 +19,7 @@
 #include "launcher/config_command.h"
 #include "launcher/experiment_command.h"
 #include "launcher/plot_command.h"
+#include "launcher/record_command.h"
 #include "launcher/sim_run.h"
 #include "launcher/swarm_run.h"
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   add_sim(app, commands);
   add_swarm(app, commands);
   add_collect(app, commands);
+  add_record(app, commands);
   add_bench(app, commands);
   add_bo(app, commands);
   add_config(app, commands);

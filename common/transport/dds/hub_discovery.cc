@@ -90,6 +90,22 @@ void apply_hub_discovery(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
   for (int peer : hubs.peers) builtin.initialPeersList.push_back(loopback(port_of(peer)));
 }
 
+HubPeers outside_hub_peers(int domain, int participants) {
+  const rtps::PortParameters ports;
+  HubPeers hubs;
+  for (int id = 0; id < participants; ++id) hubs.peers.push_back(id);
+  for (int id = participants; id < participants + 64; ++id) {
+    if (hub_ports_usable(ports, domain, id)) {
+      hubs.participant_id = id;
+      return hubs;
+    }
+  }
+  throw std::runtime_error("dds.discovery hubs: no participant id from " +
+                           std::to_string(participants) + " to " +
+                           std::to_string(participants + 63) +
+                           " has its UDP ports free on dds.domain " + std::to_string(domain));
+}
+
 bool hub_ports_below_ephemeral(int domain, int participants) {
   std::uint64_t first_ephemeral = 32768;
   if (std::ifstream range("/proc/sys/net/ipv4/ip_local_port_range"); range)

@@ -29,6 +29,12 @@ struct HubPeers {
 void apply_hub_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
                          const HubPeers& hubs);
 
+// A participant that joins a hub run from outside (a recorder): the first id from `participants`
+// on (the run's own take 0 .. participants-1) whose ports are free, announcing itself to every
+// participant of the run, which answer it (Fast DDS replies to any participant it hears of).
+// Throws std::runtime_error when none of the next 64 ids is free.
+HubPeers outside_hub_peers(int domain, int participants);
+
 // Whether participants 0 .. participants-1 of `domain` could take their fixed ports (free and
 // below 65536): the launcher picks a domain for a swarm by it.
 bool hub_ports_free(int domain, int participants);
