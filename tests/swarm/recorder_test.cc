@@ -1,0 +1,255 @@
+// Readers from outside a run (docs/protocol.md, "Extra readers"): `skyweave record` and a
+// subscriber of another DDS vendor (Eclipse Cyclone DDS, built here from Debian's package) join a
+// real hub swarm started with dds.extra_readers 1 and must see every slot from the first on. What
+// they should have seen is computed from the run's own slots.csv and summary.json, not from the
+// recorder's code.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <tuple>
+
+#include "tests/launcher/cli_util.h"
+
+namespace skyweave {
+namespace {
+
+using testing::kPaper;
+using testing::read_file;
+using testing::run_skyweave;
+using testing::scratch;
+namespace fs = std::filesystem;
+
+constexpr int kUavs = 3;
+
+// 2 episodes of 30 slots, 3 UAVs, random flights: every topic of a scripted run is busy.
+std::string swarm_args(const fs::path& out, const std::string& run_id) {
+  return "swarm --config " + kPaper + " --episodes 2 --seed 4 --uavs " + std::to_string(kUavs) +
+         " --policy random --set episode.slots=30 --set clock.stall_s=20 "
+         "--set dds.extra_readers=1 --run-id " +
+         run_id + " --out " + out.string();
+}
+
+// A shell command in the background: its exit code and output once joined.
+class Background {
+ public:
+  explicit Background(std::string command)
+      : thread_([this, command = std::move(command)] {
+          FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+          if (!pipe) return;
+          char buf[4096];
+          for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;)
+            output_.append(buf, n);
+          const int status = ::pclose(pipe);
+          exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        }) {}
+  ~Background() {
+    if (thread_.joinable()) thread_.join();
+  }
+  int join() {
+    thread_.join();
+    return exit_code_;
+  }
+  const std::string& output() const { return output_; }
+
+ private:
+  std::string output_;
+  int exit_code_ = -1;
+  std::thread thread_;
+};
+
+using SlotKey = std::pair<int, int>;           // episode, slot
+using UavSlotKey = std::tuple<int, int, int>;  // episode, slot, uav
+
+// The (episode, slot, uav) rows of slots.csv: what every UAV did in every slot of the run.
+std::set<UavSlotKey> slot_rows(const fs::path& run) {
+  std::istringstream in(read_file(run / "slots.csv"));
+  std::string line;
+  std::getline(in, line);  // header: episode,slot,uav,...
+  std::set<UavSlotKey> rows;
+  while (std::getline(in, line)) {
+    int e = 0, s = 0, u = 0;
+    EXPECT_EQ(std::sscanf(line.c_str(), "%d,%d,%d,", &e, &s, &u), 3) << line;
+    rows.insert({e, s, u});
+  }
+  return rows;
+}
+
+std::set<SlotKey> slots_of(const std::set<UavSlotKey>& rows) {
+  std::set<SlotKey> slots;
+  for (const auto& [e, s, u] : rows) slots.insert({e, s});
+  return slots;
+}
+
+// Waits (at most 30 s) for the swarm's run.json; its DDS domain.
+int domain_of_run(const fs::path& run) {
+  for (int i = 0; i < 600 && !fs::exists(run / "run.json"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const auto j = nlohmann::json::parse(read_file(run / "run.json"), nullptr, false);
+  return j.is_object() ? j["dds"].value("domain", -1) : -1;
+}
+
+TEST(Recorder, RecordsEverySampleOfAHubSwarmFromItsFirstSlot) {
+  const fs::path dir = scratch("recorder-record");
+  const std::string run_id = "record-" + std::to_string(::getpid());
+  Background swarm(std::string(SKYWEAVE_BINARY) + " " + swarm_args(dir / "swarm", run_id));
+  const auto record = run_skyweave("record --run " + (dir / "swarm").string() + " --out " +
+                                   (dir / "samples.jsonl").string());
+  ASSERT_EQ(swarm.join(), 0) << swarm.output();
+  ASSERT_EQ(record.exit_code, 0) << record.output;
+
+  // The swarm says on stderr where it runs: the domain of run.json, hub discovery.
+  const auto run_json = nlohmann::json::parse(read_file(dir / "swarm" / "run.json"));
+  const std::string where = "swarm: run " + run_id + " on DDS domain " +
+                            std::to_string(run_json["dds"]["domain"].get<int>()) +
+                            ", discovery hubs, waiting for 1 extra reader(s)";
+  EXPECT_NE(swarm.output().find(where), std::string::npos) << swarm.output();
+
+  std::map<std::string, long> per_topic;
+  std::map<std::string, std::set<UavSlotKey>> keyed;  // observation, action, status
+  std::set<SlotKey> slots;
+  int run_ends = 0;
+  long slot_metric_rows = 0;
+  std::set<std::string> finals;
+  std::istringstream in(read_file(dir / "samples.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line);
+    const std::string topic = j["topic"];
+    const auto& d = j["data"];
+    ASSERT_EQ(d["run_id"], run_id) << line;
+    EXPECT_GT(j["source_ns"].get<long>(), 0) << line;
+    per_topic[topic] += 1;
+    if (topic == "skyweave/slot") {
+      if (d["run_end"].get<bool>()) {
+        ++run_ends;
+      } else {
+        EXPECT_TRUE(slots.insert({d["episode"], d["slot"]}).second) << "twice: " << line;
+      }
+    } else if (topic == "skyweave/observation" || topic == "skyweave/action" ||
+               topic == "skyweave/status") {
+      EXPECT_TRUE(keyed[topic].insert({d["episode"], d["slot"], d["uav"]}).second)
+          << "twice: " << line;
+      EXPECT_TRUE(d["x"].is_number() || topic == "skyweave/action") << line;
+    } else if (topic == "skyweave/metrics") {
+      if (d["kind"] == "SLOT") slot_metric_rows += static_cast<long>(d["rows"].size());
+      if (d["kind"] == "FINAL") finals.insert(d["source"]);
+    }
+  }
+  const auto rows = slot_rows(dir / "swarm");
+  ASSERT_EQ(rows.size(), 2u * 30u * kUavs);
+  EXPECT_EQ(slots, slots_of(rows));
+  EXPECT_EQ(run_ends, 1);
+  EXPECT_EQ(keyed["skyweave/status"], rows);
+  EXPECT_EQ(keyed["skyweave/action"], rows);
+  // The env observes every UAV in every slot (and may once more at an episode's end).
+  EXPECT_TRUE(std::includes(keyed["skyweave/observation"].begin(),
+                            keyed["skyweave/observation"].end(), rows.begin(), rows.end()));
+  // The metrics' slot rows are the rows of slots.csv.
+  EXPECT_EQ(slot_metric_rows, static_cast<long>(rows.size()));
+  EXPECT_EQ(finals, (std::set<std::string>{"env", "bs", "uav 1", "uav 2", "uav 3"}));
+  // As many samples as the run's writers counted, topic by topic.
+  const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
+  for (const char* topic : {"skyweave/slot", "skyweave/observation", "skyweave/action",
+                            "skyweave/status", "skyweave/formation"}) {
+    EXPECT_EQ(per_topic[topic], summary["topics"][topic]["messages"].get<long>()) << topic;
+  }
+}
+
+TEST(Recorder, SwarmWaitsForTheExtraReaderAndNamesItWhenNoneComes) {
+  const fs::path dir = scratch("recorder-none");
+  const auto swarm = run_skyweave(
+      swarm_args(dir / "swarm", "lonely-" + std::to_string(::getpid())) + " --discovery-timeout 3");
+  EXPECT_EQ(swarm.exit_code, 1) << swarm.output;
+  // The env's writers wait for the reader that is not there, and its log says which.
+  const std::string env_log = read_file(dir / "swarm" / "logs" / "env.log");
+  EXPECT_NE(env_log.find("skyweave/slot has 0 of 1 extra readers"), std::string::npos) << env_log;
+  EXPECT_FALSE(fs::exists(dir / "swarm" / "slots.csv") &&
+               read_file(dir / "swarm" / "slots.csv").find("\n0,0,") != std::string::npos)
+      << "a slot ran without the extra reader";
+}
+
+// Debian's Cyclone DDS (cyclonedds-dev for the library and headers, cyclonedds-tools for idlc),
+// installed when missing: the suite runs as root on a fresh machine.
+bool cyclone_installed() {
+  return std::system("command -v idlc >/dev/null && test -f /usr/include/dds/dds.h") == 0;
+}
+
+TEST(Recorder, CycloneSubscriberSeesEverySlotOfALockstepSwarm) {
+  if (!cyclone_installed()) {
+    ASSERT_EQ(::geteuid(), 0u) << "Cyclone DDS is missing and installing it needs root: "
+                                  "apt-get install cyclonedds-dev cyclonedds-tools";
+    ASSERT_EQ(std::system("DEBIAN_FRONTEND=noninteractive apt-get install -y -q cyclonedds-dev "
+                          "cyclonedds-tools >/tmp/skyweave-cyclone-apt.log 2>&1 || "
+                          "(apt-get update -q >>/tmp/skyweave-cyclone-apt.log 2>&1 && "
+                          "DEBIAN_FRONTEND=noninteractive apt-get install -y -q cyclonedds-dev "
+                          "cyclonedds-tools >>/tmp/skyweave-cyclone-apt.log 2>&1)"),
+              0)
+        << "see /tmp/skyweave-cyclone-apt.log";
+  }
+  const fs::path dir = scratch("recorder-cyclone");
+  const fs::path gen = dir / "gen";
+  fs::create_directories(gen);
+  const std::string src = SKYWEAVE_SOURCE_DIR;
+  // Cyclone's own C types of every IDL file, then the subscriber against them.
+  const std::string build = "cd " + gen.string() + " && for f in " + src +
+                            "/idl/*.idl; do idlc -l c \"$f\" || exit 1; done && cc -O1 -I. -o " +
+                            (dir / "cyclone_reader").string() + " " + src +
+                            "/tests/tools/cyclone_reader.c *.c -lddsc > " +
+                            (dir / "build.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(build.c_str()), 0) << read_file(dir / "build.log");
+
+  const std::string run_id = "cyclone-" + std::to_string(::getpid());
+  Background swarm(std::string(SKYWEAVE_BINARY) + " " + swarm_args(dir / "swarm", run_id));
+  const int domain = domain_of_run(dir / "swarm");
+  ASSERT_GT(domain, 0) << swarm.output();
+  // The shipped configuration: loopback and the host's interface, the hubs' ports as peers.
+  Background reader("CYCLONEDDS_URI=file://" + src + "/configs/dds/cyclone_join.xml " +
+                    (dir / "cyclone_reader").string() + " " + std::to_string(domain) + " " +
+                    run_id + " " + std::to_string(kUavs) + " 90");
+  ASSERT_EQ(swarm.join(), 0) << swarm.output();
+  ASSERT_EQ(reader.join(), 0) << reader.output();
+
+  std::set<SlotKey> slots;
+  std::map<std::string, std::set<UavSlotKey>> keyed;
+  std::set<std::string> finals;
+  int run_ends = 0;
+  std::istringstream in(reader.output());
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string what;
+    words >> what;
+    int e = -1, s = -1, u = -1;
+    if (what == "slot") {
+      words >> e >> s >> u;  // u: run_end
+      if (u == 1) {
+        ++run_ends;
+      } else {
+        EXPECT_TRUE(slots.insert({e, s}).second) << "twice: " << line;
+      }
+    } else if (what == "observation" || what == "action" || what == "status") {
+      words >> e >> s >> u;
+      keyed[what].insert({e, s, u});
+    } else if (what == "metrics") {
+      std::string kind, source;
+      words >> kind;
+      std::getline(words >> std::ws, source);
+      if (kind == "FINAL") finals.insert(source);
+    }
+  }
+  const auto rows = slot_rows(dir / "swarm");
+  ASSERT_EQ(rows.size(), 2u * 30u * kUavs);
+  EXPECT_EQ(slots, slots_of(rows));
+  EXPECT_EQ(run_ends, 1);
+  EXPECT_EQ(keyed["status"], rows);
+  EXPECT_EQ(keyed["action"], rows);
+  EXPECT_EQ(finals, (std::set<std::string>{"env", "bs", "uav 1", "uav 2", "uav 3"}));
+}
+
+}  // namespace
+}  // namespace skyweave
