@@ -32,6 +32,8 @@ add_executable(skyweave_rogue tools/rogue.cc)
 target_compile_options(skyweave_rogue PRIVATE ${SKYWEAVE_WARNINGS})
 target_link_libraries(skyweave_rogue PRIVATE skyweave_app)
 
+# swarm/recorder_test.cc builds tests/tools/cyclone_reader.c itself, against Debian's Cyclone DDS
+# (installed by the test when missing) and Cyclone's own C types of idl/: not a target here.
 file(GLOB swarm_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarm/*_test.cc)
 add_executable(skyweave_swarm_tests ${swarm_test_sources})
 target_compile_options(skyweave_swarm_tests PRIVATE ${SKYWEAVE_WARNINGS})
