@@ -171,8 +171,15 @@ void run_record(const RecordOptions& o) {
   SampleFile file(partial);
   const dds::RecorderOptions recorder_options{dds, run.dds_profile, run.run_id,
                                               static_cast<int>(swarm_topology(uavs).size())};
-  dds::Recorder recorder(recorder_options,
-                         [&](dds::RecordedSample&& sample) { file.add(std::move(sample)); });
+  std::optional<dds::Recorder> joined;
+  try {
+    joined.emplace(recorder_options,
+                   [&](dds::RecordedSample&& sample) { file.add(std::move(sample)); });
+  } catch (...) {
+    fs::remove(partial);  // nothing was recorded: leave nothing behind
+    throw;
+  }
+  dds::Recorder& recorder = *joined;
   spdlog::info("record: run {} on DDS domain {}, discovery {}: joined as a recorder", run.run_id,
                dds.domain, dds.discovery);
   if (dds.extra_readers == 0) {
