@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -31,6 +32,12 @@ constexpr auto kPoll = std::chrono::milliseconds(50);
 // After the last process's final metrics: how long the run's writers may take to go away (they
 // wait for the acknowledgement of their last samples first).
 constexpr auto kEndGrace = std::chrono::seconds(5);
+
+std::string seconds_text(double s) {
+  std::ostringstream out;
+  out << s;
+  return out.str();
+}
 
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
@@ -57,7 +64,7 @@ RunToJoin run_from_directory(const RecordOptions& o, const InterruptFlag& interr
     if (interrupt.requested()) throw std::runtime_error("record: interrupted");
     if (Clock::now() >= give_up) {
       throw std::runtime_error("record: no " + run_json.string() + " and " + config.string() +
-                               " after " + std::to_string(o.discovery_timeout_s) +
+                               " after " + seconds_text(o.discovery_timeout_s) +
                                " s (--discovery-timeout): is a swarm writing to " + dir.string() +
                                "?");
     }
@@ -134,7 +141,7 @@ class SampleFile {
       text += std::string(text.empty() ? "" : ", ") + topic_name(static_cast<Topic>(k)) + " " +
               std::to_string(counts_[k]);
     }
-    return std::to_string(all) + " samples (" + text + ")";
+    return std::to_string(all) + " samples" + (text.empty() ? "" : " (" + text + ")");
   }
   void close() {
     std::lock_guard lock(mutex_);
@@ -205,7 +212,7 @@ void run_record(const RecordOptions& o) {
     }
     if (!matched_once && Clock::now() - start >= seconds(o.discovery_timeout_s)) {
       failure = "no writer of run " + run.run_id + " matched after " +
-                std::to_string(o.discovery_timeout_s) + " s on DDS domain " +
+                seconds_text(o.discovery_timeout_s) + " s on DDS domain " +
                 std::to_string(dds.domain) + " (discovery " + dds.discovery + ")";
       break;
     }

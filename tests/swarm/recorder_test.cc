@@ -166,9 +166,11 @@ TEST(Recorder, SwarmWaitsForTheExtraReaderAndNamesItWhenNoneComes) {
   const auto swarm = run_skyweave(
       swarm_args(dir / "swarm", "lonely-" + std::to_string(::getpid())) + " --discovery-timeout 3");
   EXPECT_EQ(swarm.exit_code, 1) << swarm.output;
-  // The env's writers wait for the reader that is not there, and its log says which.
-  const std::string env_log = read_file(dir / "swarm" / "logs" / "env.log");
-  EXPECT_NE(env_log.find("skyweave/slot has 0 of 1 extra readers"), std::string::npos) << env_log;
+  // No process announced itself: each waits for the reader that is not there, the launcher too,
+  // which says so.
+  EXPECT_NE(swarm.output.find("launcher unmatched: skyweave/ready has 0 of 1 extra readers"),
+            std::string::npos)
+      << swarm.output;
   EXPECT_FALSE(fs::exists(dir / "swarm" / "slots.csv") &&
                read_file(dir / "swarm" / "slots.csv").find("\n0,0,") != std::string::npos)
       << "a slot ran without the extra reader";
