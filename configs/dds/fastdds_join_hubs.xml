@@ -13,8 +13,12 @@
 
   - initialPeersList: 127.0.0.1 without a port means the discovery ports of participant ids
     0 to maxInitialPeersRange - 1: 120 covers a run of 117 UAVs; raise it for more.
-  - metatrafficUnicastLocatorList: this participant listens for discovery on 127.0.0.1 too, at the
-    port of its own participant id (or the next free one), which the run's processes answer to.
+  - participantID 100: this participant's ports (discovery 7400 + 250 d + 210, data + 211) are
+    none of the run's (ids 0 to N + 2, so up to 97 UAVs). Left to Fast DDS, the id is the first
+    free one, which can be a run process's that has not bound its ports yet (that process then
+    stops: its ports are taken). A second such program needs another id (101, ...).
+  - metatrafficUnicastLocatorList: it listens for discovery on 127.0.0.1, where the run's
+    processes answer it.
   - UDPv4 only: the run's shared-memory transport would do, but its data-sharing and segments
     are not needed by a reader on the side.
 -->
@@ -30,6 +34,7 @@
 
     <participant profile_name="join_skyweave_hubs" is_default_profile="true">
       <rtps>
+        <participantID>100</participantID>
         <userTransports>
           <transport_id>join_hubs_udpv4</transport_id>
         </userTransports>

@@ -574,6 +574,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "dds.transport",
                                          "dds.discovery",
                                          "dds.discovery_server",
+                                         "dds.extra_readers",
                                          "learn.algo",
                                          "learn.actor_lr",
                                          "learn.critic_lr",

@@ -129,13 +129,16 @@ TEST(Recorder, RecordsEverySampleOfAHubSwarmFromItsFirstSlot) {
       if (d["run_end"].get<bool>()) {
         ++run_ends;
       } else {
-        EXPECT_TRUE(slots.insert({d["episode"], d["slot"]}).second) << "twice: " << line;
+        EXPECT_TRUE(slots.insert({d["episode"].get<int>(), d["slot"].get<int>()}).second)
+            << "twice: " << line;
       }
     } else if (topic == "skyweave/observation" || topic == "skyweave/action" ||
                topic == "skyweave/status") {
-      EXPECT_TRUE(keyed[topic].insert({d["episode"], d["slot"], d["uav"]}).second)
-          << "twice: " << line;
-      EXPECT_TRUE(d["x"].is_number() || topic == "skyweave/action") << line;
+      const UavSlotKey key{d["episode"].get<int>(), d["slot"].get<int>(), d["uav"].get<int>()};
+      EXPECT_TRUE(keyed[topic].insert(key).second) << "twice: " << line;
+      if (topic != "skyweave/action") {
+        EXPECT_TRUE(d.contains("x") && d["x"].is_number()) << line;
+      }
     } else if (topic == "skyweave/metrics") {
       if (d["kind"] == "SLOT") slot_metric_rows += static_cast<long>(d["rows"].size());
       if (d["kind"] == "FINAL") finals.insert(d["source"]);
@@ -153,8 +156,10 @@ TEST(Recorder, RecordsEverySampleOfAHubSwarmFromItsFirstSlot) {
   // The metrics' slot rows are the rows of slots.csv.
   EXPECT_EQ(slot_metric_rows, static_cast<long>(rows.size()));
   EXPECT_EQ(finals, (std::set<std::string>{"env", "bs", "uav 1", "uav 2", "uav 3"}));
-  // As many samples as the run's writers counted, topic by topic.
+  // As many samples as the run's writers counted, topic by topic (the env's counters are taken
+  // before it sends the run's end, the slot sample with run_end).
   const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
+  per_topic["skyweave/slot"] -= run_ends;
   for (const char* topic : {"skyweave/slot", "skyweave/observation", "skyweave/action",
                             "skyweave/status", "skyweave/formation"}) {
     EXPECT_EQ(per_topic[topic], summary["topics"][topic]["messages"].get<long>()) << topic;
