@@ -1,6 +1,7 @@
 # fastddsgen turns every idl/*.idl into C++ types at build time, into the build tree only, with
-# their XTypes type objects (-typeobject) so that the writers and readers announce their types in
-# discovery for tools that discover types instead of compiling the IDL. fastddsgen 2.3 makes every
+# their XTypes type objects (-typeobject): `skyweave record` decodes every sample through dynamic
+# types built from them (they are not announced in discovery: docs/protocol.md, "Type objects",
+# says what that broke). fastddsgen 2.3 makes every
 # sample's constructor register the type objects again (a mutex and several map lookups per
 # sample, 1024 nested rows in a Metrics sample); the sed line removes that call and the DDS adapter
 # registers each type once (common/transport/dds/type_table.cc).

@@ -225,7 +225,7 @@ struct Recorder::Impl {
       const auto kind = static_cast<Topic>(k);
       types::DynamicType_ptr type = dynamic_type(kind);
       auto* dynamic = new types::DynamicPubSubType(type);
-      announce_type_object_only(*dynamic);
+      keep_type_objects_local(*dynamic);
       fdds::TypeSupport support(dynamic);
       if (support.register_type(participant) != ReturnCode_t::RETCODE_OK)
         throw std::runtime_error("recorder: cannot register type " + support.get_type_name());

@@ -1,9 +1,10 @@
 // A recorder: a participant outside the run that reads every sample of the run's topics, in every
-// partition, and hands each over as JSON built from the type objects the writers' types carry
-// (fastddsgen -typeobject), not from the generated C++ types: a field added to the IDL shows up
-// without a change here. `skyweave record` writes them to a file (docs/commands.md). With
-// `dds.extra_readers: 1` the run waits for it before the first slot, so nothing is written before
-// it matched (docs/protocol.md, "Extra readers"). No Fast DDS types in this header.
+// partition, and hands each over as JSON built from the types' XTypes type objects (fastddsgen
+// -typeobject) through Fast DDS dynamic types, not from the generated C++ classes: a field added
+// to the IDL shows up without a change here. `skyweave record` writes them to a file
+// (docs/commands.md). With `dds.extra_readers: 1` the run waits for it before the first slot, so
+// nothing is written before it matched (docs/protocol.md, "Extra readers"). No Fast DDS types in
+// this header.
 #pragma once
 
 #include <cstdint>

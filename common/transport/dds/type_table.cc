@@ -112,10 +112,10 @@ constexpr std::array<Entry, sizeof...(I)> table(std::index_sequence<I...>) {
 
 constexpr auto kTable = table(std::make_index_sequence<kTopicCount>());
 
-// Fast DDS puts a type's object into the discovery data of its writers and readers when the
-// process-wide TypeObjectFactory knows it by the type's name; the generated code would register it
-// from every sample's constructor (idl/CMakeLists.txt removes that), so it is done here, once per
-// process, before the first type support exists. Registering twice would be harmless too.
+// The recorder builds each topic's dynamic type from the type objects the process-wide
+// TypeObjectFactory knows by the type's name; the generated code would register them from every
+// sample's constructor (idl/CMakeLists.txt removes that), so it is done here, once per process,
+// before the first type support exists. Registering twice would be harmless too.
 void register_type_objects() {
   static const bool registered = [] {
     registerActionTypes();
@@ -138,12 +138,12 @@ void register_type_objects() {
 fdds::TopicDataType* make_type(Topic kind) {
   register_type_objects();
   fdds::TopicDataType* type = kTable[static_cast<int>(kind)].make();
-  announce_type_object_only(*type);
+  keep_type_objects_local(*type);
   return type;
 }
 
-void announce_type_object_only(fdds::TopicDataType& type) {
-  type.auto_fill_type_object(true);
+void keep_type_objects_local(fdds::TopicDataType& type) {
+  type.auto_fill_type_object(false);
   type.auto_fill_type_information(false);
 }
 TakeFn take_function(Topic kind) { return kTable[static_cast<int>(kind)].take; }

@@ -20,15 +20,18 @@ using SampleFn = std::function<void(Message&&, std::int64_t source_ns)>;
 using TakeFn = void (*)(eprosima::fastdds::dds::DataReader*, const SampleFn&);
 
 // A new `XPubSubType` for the topic kind; the caller owns it (TypeSupport takes it over). Its
-// writers and readers announce the type's type object in discovery (announce_type_object_only).
+// type objects are registered in the process's TypeObjectFactory (the recorder builds dynamic
+// types from them), but not announced in discovery (keep_type_objects_local).
 eprosima::fastdds::dds::TopicDataType* make_type(Topic kind);
 
-// Discovery data of `type`'s endpoints carry its type object and identifier (XTypes 1.1,
-// PID_TYPE_OBJECT, which Fast DDS 2.x tools discover types by), not the newer type information
-// (PID_TYPE_INFORMATION): Fast DDS 2.9's encoding of that one is rejected by Cyclone DDS 0.10
-// ("invalid parameter list ... pid 75 (TYPE_INFORMATION) invalid"), which then drops the endpoint
-// and never matches it.
-void announce_type_object_only(eprosima::fastdds::dds::TopicDataType& type);
+// Discovery data of `type`'s endpoints carry no type object, identifier or type information, as
+// without fastddsgen -typeobject. Announced, they break other programs (measured with Fast DDS
+// 2.9.1 and Cyclone DDS 0.10.2): Cyclone rejects Fast DDS's type information as an invalid
+// parameter list and drops the endpoint, so it never matches; a Fast DDS participant with a
+// listener that does not know the types builds them from the announced type object and crashes
+// (SEGV in TypeObjectFactory::get_sequence_identifier: a nested type's identifier is not in the
+// announcement).
+void keep_type_objects_local(eprosima::fastdds::dds::TopicDataType& type);
 TakeFn take_function(Topic kind);
 
 }  // namespace skyweave::dds
