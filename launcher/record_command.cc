@@ -197,7 +197,9 @@ void run_record(const RecordOptions& o) {
 
   std::string failure;
   const auto start = Clock::now();
-  std::optional<Clock::time_point> writers_gone;
+  // When the writers went away (not std::optional: GCC 12 -O3 warns of its use as uninitialized).
+  bool writers_went = false;
+  Clock::time_point writers_gone{};
   bool matched_once = false;
   for (;; std::this_thread::sleep_for(kPoll)) {
     if (interrupt.requested()) {
@@ -218,15 +220,18 @@ void run_record(const RecordOptions& o) {
     }
     // Writers gone before every final metrics: the run ended early (or died).
     if (matched_once && matched == 0) {
-      if (!writers_gone) writers_gone = Clock::now();
-      if (Clock::now() - *writers_gone >= kEndGrace) {
+      if (!writers_went) {
+        writers_went = true;
+        writers_gone = Clock::now();
+      }
+      if (Clock::now() - writers_gone >= kEndGrace) {
         failure = "the run's writers went away after the final metrics of " +
                   std::to_string(file.finals()) + " of its " + std::to_string(processes) +
                   " processes";
         break;
       }
     } else {
-      writers_gone.reset();
+      writers_went = false;
     }
   }
   file.close();

@@ -1,7 +1,42 @@
 #include "common/version/version.h"
 
+#include <unistd.h>
+
+#include <cstdio>
+
 namespace skyweave {
 namespace {
+
+// A binary built for a newer x86-64 level than the CPU has stops with SIGILL at its first such
+// instruction, saying nothing. Before main (and before other constructors: priority 101) the CPU
+// is checked against the level the compiler was told; every program links this file for its
+// version, so every program checks.
+#if defined(__x86_64__) && (defined(__AVX512F__) || defined(__AVX2__) || defined(__SSE4_2__))
+#if defined(__AVX512F__)
+constexpr const char* kLevel = "x86-64-v4";
+#elif defined(__AVX2__)
+constexpr const char* kLevel = "x86-64-v3";
+#else
+constexpr const char* kLevel = "x86-64-v2";
+#endif
+__attribute__((constructor(101))) void require_the_build_target() {
+  __builtin_cpu_init();
+#if defined(__AVX512F__)
+  const bool ok = __builtin_cpu_supports("x86-64-v4");
+#elif defined(__AVX2__)
+  const bool ok = __builtin_cpu_supports("x86-64-v3");
+#else
+  const bool ok = __builtin_cpu_supports("x86-64-v2");
+#endif
+  if (ok) return;
+  std::fprintf(stderr,
+               "skyweave: this build generates %s code and this CPU does not have it; build "
+               "one for this CPU: scripts/build.sh release-native (docs/performance.md, \"Build "
+               "targets\")\n",
+               kLevel);
+  ::_exit(1);
+}
+#endif
 
 std::string target(const BuildInfo& b) {
   if (b.march.empty()) return "the compiler's default";
