@@ -59,10 +59,8 @@ for cpu in $cpus; do
 done
 # A CPU without the build's instructions (Nehalem, 2008: no AVX) gets a message and exit 1 from
 # the check every program makes before main, not a SIGILL.
-set +e
-message=$(qemu-x86_64 -cpu Nehalem "$bin" --version 2>&1 >/dev/null | grep -v '^qemu-x86_64: warning')
-code=$(qemu-x86_64 -cpu Nehalem "$bin" --version >/dev/null 2>&1; echo $?)
-set -e
+stderr=$(qemu-x86_64 -cpu Nehalem "$bin" --version 2>&1 >/dev/null) && code=0 || code=$?
+message=$(grep -v '^qemu-x86_64: warning' <<<"$stderr" || true)
 if [[ $code -eq 1 && $message == *"this CPU does not have it"* ]]; then
   echo "Nehalem (qemu): refused before main, exit 1: $message"
 else

@@ -11,29 +11,23 @@ namespace {
 // instruction, saying nothing. Before main (and before other constructors: priority 101) the CPU
 // is checked against the level the compiler was told; every program links this file for its
 // version, so every program checks.
-#if defined(__x86_64__) && (defined(__AVX512F__) || defined(__AVX2__) || defined(__SSE4_2__))
-#if defined(__AVX512F__)
-constexpr const char* kLevel = "x86-64-v4";
-#elif defined(__AVX2__)
-constexpr const char* kLevel = "x86-64-v3";
-#else
-constexpr const char* kLevel = "x86-64-v2";
+// (__builtin_cpu_supports takes only a string literal, hence a macro.)
+#if defined(__x86_64__) && defined(__AVX512F__)
+#define SKYWEAVE_X86_LEVEL "x86-64-v4"
+#elif defined(__x86_64__) && defined(__AVX2__)
+#define SKYWEAVE_X86_LEVEL "x86-64-v3"
+#elif defined(__x86_64__) && defined(__SSE4_2__)
+#define SKYWEAVE_X86_LEVEL "x86-64-v2"
 #endif
+#ifdef SKYWEAVE_X86_LEVEL
 __attribute__((constructor(101))) void require_the_build_target() {
   __builtin_cpu_init();
-#if defined(__AVX512F__)
-  const bool ok = __builtin_cpu_supports("x86-64-v4");
-#elif defined(__AVX2__)
-  const bool ok = __builtin_cpu_supports("x86-64-v3");
-#else
-  const bool ok = __builtin_cpu_supports("x86-64-v2");
-#endif
-  if (ok) return;
+  if (__builtin_cpu_supports(SKYWEAVE_X86_LEVEL)) return;
   std::fprintf(stderr,
                "skyweave: this build generates %s code and this CPU does not have it; build "
                "one for this CPU: scripts/build.sh release-native (docs/performance.md, \"Build "
                "targets\")\n",
-               kLevel);
+               SKYWEAVE_X86_LEVEL);
   ::_exit(1);
 }
 #endif

@@ -19,11 +19,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// `env` is prepended to the command line as the shell reads it: "NAME=VALUE ..." for the child.
-inline CommandResult run_skyweave(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + std::string(SKYWEAVE_BINARY) + " " + args + " 2>&1";
+// A shell command line, its stderr joined to its stdout.
+inline CommandResult run_shell(const std::string& command) {
   CommandResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return r;
   char buf[4096];
   std::size_t n;
@@ -31,6 +30,11 @@ inline CommandResult run_skyweave(const std::string& args, const std::string& en
   const int status = ::pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `env` is prepended to the command line as the shell reads it: "NAME=VALUE ..." for the child.
+inline CommandResult run_skyweave(const std::string& args, const std::string& env = "") {
+  return run_shell(env + std::string(SKYWEAVE_BINARY) + " " + args);
 }
 
 // The commit the source tree is at (`git rev-parse HEAD`), empty when it is no git checkout: what

@@ -40,27 +40,18 @@ std::string swarm_args(const fs::path& out, const std::string& run_id) {
 class Background {
  public:
   explicit Background(std::string command)
-      : thread_([this, command = std::move(command)] {
-          FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-          if (!pipe) return;
-          char buf[4096];
-          for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;)
-            output_.append(buf, n);
-          const int status = ::pclose(pipe);
-          exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        }) {}
+      : thread_([this, command = std::move(command)] { result_ = testing::run_shell(command); }) {}
   ~Background() {
     if (thread_.joinable()) thread_.join();
   }
   int join() {
     thread_.join();
-    return exit_code_;
+    return result_.exit_code;
   }
-  const std::string& output() const { return output_; }
+  const std::string& output() const { return result_.output; }
 
  private:
-  std::string output_;
-  int exit_code_ = -1;
+  testing::CommandResult result_;
   std::thread thread_;
 };
 
@@ -88,6 +79,26 @@ std::set<SlotKey> slots_of(const std::set<UavSlotKey>& rows) {
 }
 
 // Waits (at most 30 s) for the swarm's run.json; its DDS domain.
+// What a reader saw of a run: the slots it was told of, the (episode, slot, uav) keys of the
+// per-UAV topics by their short name (status, action, observation), the processes whose final
+// metrics came, and the run ends.
+struct Seen {
+  std::set<SlotKey> slots;
+  std::map<std::string, std::set<UavSlotKey>> keyed;
+  std::set<std::string> finals;
+  int run_ends = 0;
+};
+
+// Against slots.csv's rows: every slot once, one run end, every UAV's status and action in every
+// slot, the final metrics of every process.
+void expect_every_slot(Seen seen, const std::set<UavSlotKey>& rows) {
+  EXPECT_EQ(seen.slots, slots_of(rows));
+  EXPECT_EQ(seen.run_ends, 1);
+  EXPECT_EQ(seen.keyed["status"], rows);
+  EXPECT_EQ(seen.keyed["action"], rows);
+  EXPECT_EQ(seen.finals, (std::set<std::string>{"env", "bs", "uav 1", "uav 2", "uav 3"}));
+}
+
 int domain_of_run(const fs::path& run) {
   for (int i = 0; i < 600 && !fs::exists(run / "run.json"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -112,11 +123,8 @@ TEST(Recorder, RecordsEverySampleOfAHubSwarmFromItsFirstSlot) {
   EXPECT_NE(swarm.output().find(where), std::string::npos) << swarm.output();
 
   std::map<std::string, long> per_topic;
-  std::map<std::string, std::set<UavSlotKey>> keyed;  // observation, action, status
-  std::set<SlotKey> slots;
-  int run_ends = 0;
+  Seen seen;
   long slot_metric_rows = 0;
-  std::set<std::string> finals;
   std::istringstream in(read_file(dir / "samples.jsonl"));
   for (std::string line; std::getline(in, line);) {
     const auto j = nlohmann::json::parse(line);
@@ -127,39 +135,36 @@ TEST(Recorder, RecordsEverySampleOfAHubSwarmFromItsFirstSlot) {
     per_topic[topic] += 1;
     if (topic == "skyweave/slot") {
       if (d["run_end"].get<bool>()) {
-        ++run_ends;
+        ++seen.run_ends;
       } else {
-        EXPECT_TRUE(slots.insert({d["episode"].get<int>(), d["slot"].get<int>()}).second)
+        EXPECT_TRUE(seen.slots.insert({d["episode"].get<int>(), d["slot"].get<int>()}).second)
             << "twice: " << line;
       }
     } else if (topic == "skyweave/observation" || topic == "skyweave/action" ||
                topic == "skyweave/status") {
       const UavSlotKey key{d["episode"].get<int>(), d["slot"].get<int>(), d["uav"].get<int>()};
-      EXPECT_TRUE(keyed[topic].insert(key).second) << "twice: " << line;
-      if (topic != "skyweave/action") {
+      const std::string name = topic.substr(std::string("skyweave/").size());
+      EXPECT_TRUE(seen.keyed[name].insert(key).second) << "twice: " << line;
+      if (name != "action") {
         EXPECT_TRUE(d.contains("x") && d["x"].is_number()) << line;
       }
     } else if (topic == "skyweave/metrics") {
       if (d["kind"] == "SLOT") slot_metric_rows += static_cast<long>(d["rows"].size());
-      if (d["kind"] == "FINAL") finals.insert(d["source"]);
+      if (d["kind"] == "FINAL") seen.finals.insert(d["source"]);
     }
   }
   const auto rows = slot_rows(dir / "swarm");
   ASSERT_EQ(rows.size(), 2u * 30u * kUavs);
-  EXPECT_EQ(slots, slots_of(rows));
-  EXPECT_EQ(run_ends, 1);
-  EXPECT_EQ(keyed["skyweave/status"], rows);
-  EXPECT_EQ(keyed["skyweave/action"], rows);
+  expect_every_slot(seen, rows);
   // The env observes every UAV in every slot (and may once more at an episode's end).
-  EXPECT_TRUE(std::includes(keyed["skyweave/observation"].begin(),
-                            keyed["skyweave/observation"].end(), rows.begin(), rows.end()));
+  EXPECT_TRUE(std::includes(seen.keyed["observation"].begin(), seen.keyed["observation"].end(),
+                            rows.begin(), rows.end()));
   // The metrics' slot rows are the rows of slots.csv.
   EXPECT_EQ(slot_metric_rows, static_cast<long>(rows.size()));
-  EXPECT_EQ(finals, (std::set<std::string>{"env", "bs", "uav 1", "uav 2", "uav 3"}));
   // As many samples as the run's writers counted, topic by topic (the env's counters are taken
   // before it sends the run's end, the slot sample with run_end).
   const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
-  per_topic["skyweave/slot"] -= run_ends;
+  per_topic["skyweave/slot"] -= seen.run_ends;
   for (const char* topic : {"skyweave/slot", "skyweave/observation", "skyweave/action",
                             "skyweave/status", "skyweave/formation"}) {
     EXPECT_EQ(per_topic[topic], summary["topics"][topic]["messages"].get<long>()) << topic;
@@ -222,10 +227,7 @@ TEST(Recorder, CycloneSubscriberSeesEverySlotOfALockstepSwarm) {
   ASSERT_EQ(swarm.join(), 0) << swarm.output();
   ASSERT_EQ(reader.join(), 0) << reader.output();
 
-  std::set<SlotKey> slots;
-  std::map<std::string, std::set<UavSlotKey>> keyed;
-  std::set<std::string> finals;
-  int run_ends = 0;
+  Seen seen;
   std::istringstream in(reader.output());
   for (std::string line; std::getline(in, line);) {
     std::istringstream words(line);
@@ -235,27 +237,23 @@ TEST(Recorder, CycloneSubscriberSeesEverySlotOfALockstepSwarm) {
     if (what == "slot") {
       words >> e >> s >> u;  // u: run_end
       if (u == 1) {
-        ++run_ends;
+        ++seen.run_ends;
       } else {
-        EXPECT_TRUE(slots.insert({e, s}).second) << "twice: " << line;
+        EXPECT_TRUE(seen.slots.insert({e, s}).second) << "twice: " << line;
       }
     } else if (what == "observation" || what == "action" || what == "status") {
       words >> e >> s >> u;
-      keyed[what].insert({e, s, u});
+      seen.keyed[what].insert({e, s, u});
     } else if (what == "metrics") {
       std::string kind, source;
       words >> kind;
       std::getline(words >> std::ws, source);
-      if (kind == "FINAL") finals.insert(source);
+      if (kind == "FINAL") seen.finals.insert(source);
     }
   }
   const auto rows = slot_rows(dir / "swarm");
   ASSERT_EQ(rows.size(), 2u * 30u * kUavs);
-  EXPECT_EQ(slots, slots_of(rows));
-  EXPECT_EQ(run_ends, 1);
-  EXPECT_EQ(keyed["status"], rows);
-  EXPECT_EQ(keyed["action"], rows);
-  EXPECT_EQ(finals, (std::set<std::string>{"env", "bs", "uav 1", "uav 2", "uav 3"}));
+  expect_every_slot(seen, rows);
 }
 
 }  // namespace
