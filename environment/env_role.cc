@@ -184,6 +184,7 @@ void EnvRole::step(Port& out) {
   episode.kind(plan_.eval ? msg::MetricsKind::EVAL_EPISODE : msg::MetricsKind::EPISODE);
   episode.episode(static_cast<std::uint32_t>(plan_.train_episode));
   episode.episode_row(episode_row(stats_));
+  episode.seq(++metrics_seq_);
   out.publish(episode);
   if (++episode_ == schedule_.total()) return end_run(out);
   start_episode();
@@ -220,6 +221,7 @@ void EnvRole::add_slot_rows(SlotId id, const std::vector<msg::ActionSource>& sou
 
 void EnvRole::publish_rows(Port& out) {
   if (rows_.rows().empty()) return;
+  rows_.seq(++metrics_seq_);
   out.publish(rows_);
   rows_.rows().clear();
 }

@@ -83,8 +83,9 @@ class EnvRole final : public Role {
   TimeNs slot_start_ns_ = 0;
   TimeNs run_start_ns_ = 0;
   std::vector<double> slot_latency_us_;
-  msg::Metrics rows_;            // SLOT rows not yet published
-  std::size_t rows_per_sample_;  // N rows a slot, at most 64 slots and 1024 rows (the IDL bound)
+  msg::Metrics rows_;              // SLOT rows not yet published
+  std::size_t rows_per_sample_;    // N rows a slot, at most 64 slots and 1024 rows (the IDL bound)
+  std::uint32_t metrics_seq_ = 0;  // Metrics.seq of the last rows or episode sample
   RejectCounter rejects_;
   bool finished_ = false;
 };

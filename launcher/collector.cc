@@ -54,6 +54,14 @@ std::filesystem::path Collector::prepare(RunDirectory& run, const std::string& n
 void Collector::on_message(const Message& m, Port&) {
   const auto* metrics = std::get_if<msg::Metrics>(&m);
   if (!metrics || finished_) return;
+  if (metrics->kind() != msg::MetricsKind::FINAL) {
+    std::uint32_t& last = last_seq_[metrics->source().to_string()];
+    if (metrics->seq() <= last) {
+      ++duplicates_;
+      return;
+    }
+    last = metrics->seq();
+  }
   switch (metrics->kind()) {
     case msg::MetricsKind::SLOT:
       return on_slot_rows(*metrics);
@@ -153,8 +161,11 @@ std::string Collector::waiting_for() const {
   return missing;
 }
 
-void Collector::write_summary(bool keep_slot_latency, const std::optional<std::string>& error) {
+void Collector::write_summary(bool keep_slot_latency, const std::optional<std::string>& error,
+                              const std::vector<Restart>& restarts) {
   RunSummary summary;
+  summary.restarts = restarts;
+  if (duplicates_ > 0) summary.rejected["duplicate"] += duplicates_;
   summary.mode = options_.mode;
   summary.clock = config_.clock.mode == ClockMode::kLockstep ? "lockstep" : "realtime";
   summary.uavs = config_.scenario.uavs.count;

@@ -49,7 +49,8 @@ class Collector final : public Role {
   // Called by the runner once every role finished: writes summary.json.
   // `error`: the run failed; the summary covers the episodes it finished.
   void write_summary(bool keep_slot_latency = true,
-                     const std::optional<std::string>& error = std::nullopt);
+                     const std::optional<std::string>& error = std::nullopt,
+                     const std::vector<Restart>& restarts = {});
 
  private:
   // The CSV `name` ready to be appended to: a new file with its header, or a resumed run's cut
@@ -78,6 +79,10 @@ class Collector final : public Role {
   long long slots_ = 0;
   std::optional<Progress> progress_;
   std::set<std::string> finals_;
+  // Metrics.seq of the last rows or episode sample written, per source: a restarted role sends
+  // its last ones again, and they are dropped (counted as rejected `duplicate`).
+  std::map<std::string, std::uint32_t> last_seq_;
+  std::uint64_t duplicates_ = 0;
   std::map<std::string, std::map<std::string, std::uint64_t>> counters_;
   std::map<std::string, std::vector<double>> samples_;  // merged over sources
   std::vector<std::string> sources_;  // every role of the run: their FINAL metrics complete it

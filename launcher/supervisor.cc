@@ -116,7 +116,8 @@ class Fd {
 
 }  // namespace
 
-Supervisor::Supervisor(std::vector<ChildSpec> children) {
+Supervisor::Supervisor(std::vector<ChildSpec> children, FailureHandler on_failure)
+    : on_failure_(std::move(on_failure)) {
   for (auto& spec : children) children_.push_back(Child{std::move(spec)});
 }
 
@@ -196,16 +197,28 @@ void Supervisor::record_exit(Child& child, int wait_status, bool stopping) {
     child.state = State::kDone;
     return;
   }
-  child.state = State::kFailed;
-  std::string message;
+  std::string cause;
   if (WIFSIGNALED(wait_status)) {
     const int sig = WTERMSIG(wait_status);
-    message = child.spec.name + " was killed by signal " + std::to_string(sig) + " (" +
-              signal_name(sig) + ")";
+    cause = "killed by signal " + std::to_string(sig) + " (" + signal_name(sig) + ")";
   } else {
-    message = child.spec.name + " exited with status " + std::to_string(WEXITSTATUS(wait_status));
+    cause = "exited with status " + std::to_string(WEXITSTATUS(wait_status));
   }
-  failures_.push_back(std::move(message));
+  std::optional<std::string> verdict =
+      child.spec.name + (WIFSIGNALED(wait_status) ? " was " : " ") + cause;
+  if (on_failure_ && !stopping_) {
+    verdict = on_failure_(child.spec, cause);
+    if (!verdict) {
+      try {
+        spawn(child);
+        return;
+      } catch (const std::runtime_error& e) {
+        verdict = std::string("restart failed: ") + e.what();
+      }
+    }
+  }
+  child.state = State::kFailed;
+  failures_.push_back(std::move(*verdict));
 }
 
 std::optional<std::string> Supervisor::poll() {
@@ -226,7 +239,8 @@ bool Supervisor::all_exited_ok() const {
 }
 
 void Supervisor::stop_all(std::chrono::milliseconds grace) {
-  poll();  // whoever already ended by itself is a result, not something we stopped
+  stopping_ = true;  // a child that ends now is not started again
+  poll();            // whoever already ended by itself is a result, not something we stopped
   auto signal_running = [&](int sig) {
     for (const auto& child : children_) {
       // The whole group, so whatever a child started goes too; the pid cannot have been reused

@@ -1,12 +1,13 @@
 // The process supervisor of `skyweave swarm` (README.md): starts the env, UAV and BS
-// executables as children, reports the first one that fails, and makes sure none outlives the
-// launcher. Knows nothing of DDS.
+// executables as children, restarts or reports the first one that fails, and makes sure none
+// outlives the launcher. Knows nothing of DDS.
 #pragma once
 
 #include <sys/types.h>
 
 #include <chrono>
 #include <csignal>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,7 +28,13 @@ struct ChildSpec {
 // thread that lives as long as the children (the kernel ties PDEATHSIG to the forking thread).
 class Supervisor {
  public:
-  explicit Supervisor(std::vector<ChildSpec> children);
+  // Asked by poll() about a child that failed (`cause`: "killed by signal 9 (SIGKILL)",
+  // "exited with status 1"): nullopt starts it again from the same ChildSpec instead of reporting
+  // the failure; a text is reported as the failure instead of the default one.
+  using FailureHandler =
+      std::function<std::optional<std::string>(const ChildSpec&, const std::string& cause)>;
+
+  explicit Supervisor(std::vector<ChildSpec> children, FailureHandler on_failure = {});
   ~Supervisor();  // stop_all(): no child is left running, whatever the exit path
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
@@ -37,8 +44,9 @@ class Supervisor {
   void start();
 
   // Non-blocking: reaps the children that have exited. Returns the first failure seen so far (a
-  // child that exited non-zero or by a signal), e.g. "uav 2 was killed by signal 9 (SIGKILL)" or
-  // "bs exited with status 3"; it stays reported on later calls. Exit status 0 counts as done.
+  // child that exited non-zero or by a signal, and that the FailureHandler did not restart), e.g.
+  // "uav 2 was killed by signal 9 (SIGKILL)" or "bs exited with status 3"; it stays reported on
+  // later calls. Exit status 0 counts as done. A restart that cannot exec is a failure too.
   std::optional<std::string> poll();
 
   // True when every child has exited by itself with status 0.
@@ -68,6 +76,8 @@ class Supervisor {
 
   std::vector<Child> children_;
   std::vector<std::string> failures_;
+  FailureHandler on_failure_;
+  bool stopping_ = false;
 };
 
 // Turns SIGINT and SIGTERM into a flag the launcher's loop polls, so that Ctrl-C leads to an

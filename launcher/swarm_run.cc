@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -24,6 +25,7 @@
 #include "launcher/collector.h"
 #include "launcher/common_options.h"
 #include "launcher/domain_lock.h"
+#include "launcher/restarts.h"
 #include "launcher/resume.h"
 #include "launcher/run_record.h"
 #include "launcher/supervisor.h"
@@ -123,6 +125,22 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
                                        resume ? options.start.train_episodes : -1});
   const std::string config_path = (run.path() / "config.yaml").string();
   std::filesystem::create_directories(run.path() / "logs");
+  // The journals of an earlier launch of this directory (a resumed run) belong to processes that
+  // started from somewhere else: every role starts afresh from the checkpoint.
+  const std::filesystem::path journals = run.path() / "journal";
+  std::filesystem::remove_all(journals);
+  std::string resume_file = options.resume_file;
+  if (options.restart_on_failure) {
+    std::filesystem::create_directories(journals);
+    // The BS overwrites the checkpoint it resumed from; a restarted BS must start from the same
+    // one as its predecessor.
+    if (!resume_file.empty()) {
+      const std::filesystem::path copy = journals / "resumed-from.bin";
+      std::filesystem::copy_file(resume_file, copy);
+      resume_file = copy.string();
+    }
+  }
+  std::map<std::string, std::filesystem::path> journal_of;
 
   // Children read the run's resolved config.yaml: every process sees exactly the same scenario.
   const std::string bin = program_dir();
@@ -138,9 +156,13 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
     if (!options.dds_profile.empty())
       argv.insert(argv.end(), {"--dds-profile", options.dds_profile});
     argv.insert(argv.end(), extra.begin(), extra.end());
-    std::string log = name;
-    for (char& ch : log) ch = ch == ' ' ? '-' : ch;
-    return ChildSpec{name, argv, {}, (run.path() / "logs" / (log + ".log")).string()};
+    std::string file = name;
+    for (char& ch : file) ch = ch == ' ' ? '-' : ch;
+    if (options.restart_on_failure) {
+      journal_of[name] = journals / (file + ".journal");
+      argv.insert(argv.end(), {"--journal", journal_of[name].string()});
+    }
+    return ChildSpec{name, argv, {}, (run.path() / "logs" / (file + ".log")).string()};
   };
   const std::string episodes = std::to_string(options.episodes);
   const std::string start_episode = std::to_string(options.start.episode);
@@ -150,8 +172,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   std::vector<std::string> bs_args{"--episodes", episodes};
   if (config.learn.learns()) {
     bs_args.insert(bs_args.end(), {"--checkpoint-dir", (run.path() / "checkpoints").string()});
-    if (!options.resume_file.empty())
-      bs_args.insert(bs_args.end(), {"--resume", options.resume_file});
+    if (!resume_file.empty()) bs_args.insert(bs_args.end(), {"--resume", resume_file});
   }
   children.push_back(child("bs", "skyweave-bs", bs_args));
   for (int id = 1; id <= n; ++id) {
@@ -165,7 +186,14 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   // through PDEATHSIG, but nobody cleaned up after them).
   remove_stale_fastdds_shm();
   InterruptFlag interrupt;
-  Supervisor supervisor(std::move(children));
+  Restarts restarts(journal_of, options.restart_limit);
+  Supervisor supervisor(
+      std::move(children),
+      options.restart_on_failure
+          ? Supervisor::FailureHandler([&](const ChildSpec& c, const std::string& why) {
+              return restarts.on_failure(c, why);
+            })
+          : Supervisor::FailureHandler());
   std::string failure;
   try {
     supervisor.start();
@@ -194,10 +222,10 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   if (!failure.empty()) {
     const std::string error =
         "swarm stopped: " + failure + " (logs in " + (run.path() / "logs").string() + ")";
-    collector.write_summary(true, error);
+    collector.write_summary(true, error, restarts.restarts());
     throw std::runtime_error(error);
   }
-  collector.write_summary();
+  collector.write_summary(true, std::nullopt, restarts.restarts());
 }
 
 void add_swarm(CLI::App& app, Commands& commands) {
@@ -214,6 +242,17 @@ void add_swarm(CLI::App& app, Commands& commands) {
                   "Fast DDS XML profiles file, passed to every process");
   cmd->add_option("--run-id", a->swarm.run_id, "run id (default: swarm-PID-MILLISECONDS)");
   add_discovery_timeout_option(*cmd, a->swarm.discovery_timeout_s);
+  cmd->add_option_function<std::string>(
+         "--restart",
+         [a](const std::string& v) { a->swarm.restart_on_failure = v == "on-failure"; },
+         "on-failure: a role process that dies is started again and continues where it died "
+         "(from its journal, DIR/journal); never: its death stops the run")
+      ->check(CLI::IsMember({"on-failure", "never"}))
+      ->default_str("on-failure");
+  cmd->add_option("--restart-limit", a->swarm.restart_limit,
+                  "deaths in a row of one process at one slot before the run stops")
+      ->check(CLI::PositiveNumber)
+      ->default_str("3");
   commands.add(cmd, [cmd, a] {
     SwarmOptions& swarm = a->swarm;
     std::optional<ResumePlan> plan;

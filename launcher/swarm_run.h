@@ -1,8 +1,9 @@
 // `skyweave swarm`: the env, N UAV processes and the BS as separate processes on this machine,
 // talking over Fast DDS on a domain and run id of their own; the launcher joins the domain as the
-// collector and writes the run directory (docs/protocol.md, docs/outputs.md). On Ctrl-C or the
-// failure of any child it stops every child, removes the run's Fast DDS shared-memory segments and
-// exits non-zero.
+// collector and writes the run directory (docs/protocol.md, docs/outputs.md). A child that dies
+// is started again and continues where it died (launcher/restarts.h), unless --restart never. On
+// Ctrl-C or a failure it cannot restart it stops every child, removes the run's Fast DDS
+// shared-memory segments and exits non-zero.
 #pragma once
 
 #include <string>
@@ -20,6 +21,10 @@ struct SwarmOptions {
   std::string dds_profile;
   std::string run_id;  // empty: "swarm-PID-MILLISECONDS"
   double discovery_timeout_s = 60.0;
+  // --restart on-failure (default): a role process that dies is started again on its journal;
+  // never: its death stops the run. restart_limit: deaths in a row at one position it survives.
+  bool restart_on_failure = true;
+  int restart_limit = 3;
   // A resumed run: the checkpoint file the BS restores and where the run starts.
   std::string resume_file;
   StartPoint start;

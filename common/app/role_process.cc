@@ -6,8 +6,10 @@
 
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
+#include "common/app/journaled_role.h"
 #include "common/protocol/topic_use.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/topology.h"
@@ -24,13 +26,21 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 // discovery apart from the run.
 class LoggedRole : public Role {
  public:
-  explicit LoggedRole(Role& role) : role_(role), created_(std::chrono::steady_clock::now()) {}
+  LoggedRole(Role& role, const JournaledRole* journal)
+      : role_(role), journal_(journal), created_(std::chrono::steady_clock::now()) {}
   std::string name() const override { return role_.name(); }
   TopicSet subscriptions() const override { return role_.subscriptions(); }
   void start(Port& out) override {
     spdlog::info("{}: every process of the run is ready after {:.1f} s; starting", role_.name(),
                  seconds_since(created_));
     role_.start(out);
+    if (journal_ && journal_->replayed()) {
+      const ReplaySummary& r = *journal_->replayed();
+      spdlog::info(
+          "{}: restarted: replayed {} journaled events in {:.2f} s ({} torn bytes cut off), sent "
+          "the last one's {} output(s) again; continuing",
+          role_.name(), r.events, r.seconds, r.torn_bytes, r.resent);
+    }
   }
   void on_message(const Message& m, Port& out) override { role_.on_message(m, out); }
   bool wants(const Message& m) const override { return role_.wants(m); }
@@ -41,6 +51,7 @@ class LoggedRole : public Role {
 
  private:
   Role& role_;
+  const JournaledRole* journal_;
   std::chrono::steady_clock::time_point created_;
 };
 
@@ -61,6 +72,9 @@ void add_role_process_options(CLI::App& app, RoleProcessArgs& a) {
                  "Fast DDS XML profiles file (FASTRTPS_DEFAULT_PROFILES_FILE works too)");
   app.add_option("--discovery-timeout", a.discovery_timeout_s,
                  "seconds to wait for every process of the run to be ready");
+  app.add_option("--journal", a.journal,
+                 "journal of what the role handled; an existing one is replayed (a restart)")
+      ->default_str("");
 }
 
 int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
@@ -111,8 +125,18 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     options.profile_file = a.dds_profile;
     options.stall_s = config.clock.stall_s;
     options.discovery_timeout_s = a.discovery_timeout_s;
-    LoggedRole logged(*role);
+    std::optional<JournaledRole> journaled;
+    if (!a.journal.empty()) {
+      journaled.emplace(*role, a.journal);
+      options.rejoin = journaled->restarting();
+    }
+    LoggedRole logged(journaled ? static_cast<Role&>(*journaled) : *role,
+                      journaled ? &*journaled : nullptr);
     run_role_over_dds(logged, options, &stats);
+    if (journaled) {
+      spdlog::info("{}: journal {} bytes; {} redelivered sample(s) it had dropped", role->name(),
+                   journaled->journal_bytes(), journaled->dropped_as_journaled());
+    }
   } catch (const std::exception& e) {
     std::cerr << who << " (" << role->name() << "): error: " << e.what() << "\n";
     return 1;

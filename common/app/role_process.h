@@ -1,9 +1,10 @@
 // The command line and main loop shared by the role executables (skyweave-env, skyweave-uav,
 // skyweave-bs): `--config FILE --run-id R [--set K=V]... [--dds-profile FILE]` plus the role's own
-// options, then the role over Fast DDS until the run ends. Exit codes: 0 the run ended, 1 a runtime
-// failure (stall, discovery timeout, DDS error), 2 a bad command line or configuration. Logs on
-// stderr through spdlog at SPDLOG_LEVEL: what the process is (role, run, domain, build), when the
-// run's processes were all ready, and how the run ended.
+// options, then the role over Fast DDS until the run ends. With `--journal FILE` the role survives
+// its process: started again on the same file, it replays it and continues where it died. Exit
+// codes: 0 the run ended, 1 a runtime failure (stall, discovery timeout, DDS error), 2 a bad
+// command line or configuration. Logs on stderr through spdlog at SPDLOG_LEVEL: what the process is
+// (role, run, domain, build), when the run's processes were all ready, and how the run ended.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,8 @@ struct RoleProcessArgs {
   std::vector<std::string> sets;
   std::string dds_profile;
   double discovery_timeout_s = 60.0;
+  // Journal of every event the role handled (journaled_role.h); an existing one is replayed.
+  std::string journal;
 };
 
 // Adds the shared options to `app`.

@@ -78,6 +78,11 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["planner_us"] = to_json(run.planner_us);
   j["cpu_us_per_slot"] =
       run.cpu_us_per_slot ? nlohmann::json(*run.cpu_us_per_slot) : nlohmann::json(nullptr);
+  j["restarts"] = nlohmann::json::array();
+  for (const Restart& r : run.restarts) {
+    j["restarts"].push_back(
+        {{"role", r.role}, {"episode", r.episode}, {"slot", r.slot}, {"cause", r.cause}});
+  }
   if (run.error) j["error"] = *run.error;
   return j.dump(2) + "\n";
 }

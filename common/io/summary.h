@@ -20,6 +20,15 @@ struct Percentiles {
 // p50 and p99 (nearest rank) of `values`; nullopt when empty.
 std::optional<Percentiles> percentiles(std::vector<double> values);
 
+// A role process the swarm's supervisor started again after it died (docs/protocol.md "Crash
+// survival"): where its journal had got to and why it died.
+struct Restart {
+  std::string role;  // "uav 2"
+  int episode = -1;  // the wire episode and slot of the last message it journaled; -1: none
+  int slot = -1;
+  std::string cause;  // "killed by signal 9 (SIGKILL)"
+};
+
 struct RunSummary {
   std::string mode;   // sim | swarm
   std::string clock;  // lockstep | realtime
@@ -52,6 +61,8 @@ struct RunSummary {
   // CPU time of the role processes (env, bs, uavs; not the launcher) from the start of the run to
   // their final metrics, per slot: what the distribution costs the machine (null in `sim`).
   std::optional<double> cpu_us_per_slot;
+  // Every restart of a role process, in order (always empty in `sim`).
+  std::vector<Restart> restarts;
   // Set when the run failed: the summary of what it finished, and why it stopped.
   std::optional<std::string> error;
 };

@@ -124,9 +124,17 @@ class DdsPort : public Port {
 // dds.discovery hubs: this process's id and peers from the run's topology (the same in every
 // process of the run).
 std::optional<dds::HubPeers> hub_peers(const std::vector<Participant>& topology,
-                                       const DdsOptions& o) {
+                                       const DdsOptions& o, int rejoin_id) {
   if (o.dds.discovery != "hubs") return std::nullopt;
-  return dds::HubPeers{participant_index(topology, o.self), discovery_peers(topology, o.self)};
+  return dds::HubPeers{rejoin_id >= 0 ? rejoin_id : participant_index(topology, o.self),
+                       discovery_peers(topology, o.self)};
+}
+
+// A rejoining process's participant id: the first free one beyond the topology's (the ids a
+// recorder takes too; the port check keeps them apart).
+int rejoin_participant_id(const std::vector<Participant>& topology, const DdsOptions& o) {
+  if (!o.rejoin) return -1;
+  return dds::free_participant_id(o.dds.domain, static_cast<int>(topology.size()));
 }
 
 // One process's run: endpoints, ready protocol, the role's loop, flush.
@@ -138,8 +146,9 @@ class Runner {
         stats_(stats),
         topology_(with_ready(options.topology)),
         dispatcher_(role_, port_, stats_),  // port_ is used only once the role runs
-        hubs_(hub_peers(topology_, options)),
-        session_(options.dds, options.profile_file, {options.run_id, options.self},
+        rejoin_id_(rejoin_participant_id(topology_, options)),
+        hubs_(hub_peers(topology_, options, rejoin_id_)),
+        session_(options.dds, options.profile_file, {options.run_id, options.self, rejoin_id_},
                  hubs_ ? &*hubs_ : nullptr),
         outlets_(session_, topology_, options_.self),
         delayed_([this](const Message& m) { outlets_.write(m); }),
@@ -327,6 +336,7 @@ class Runner {
   // dispatcher; ~Runner closes the dispatcher before the port goes.
   Dispatcher dispatcher_;
   std::array<int, kTopicCount> readers_{};
+  int rejoin_id_;                      // -1: the participant id Fast DDS or the hubs pick
   std::optional<dds::HubPeers> hubs_;  // dds.discovery hubs
   DdsSession session_;
   Outlets outlets_;

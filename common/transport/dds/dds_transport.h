@@ -52,6 +52,10 @@ struct DdsOptions {
   std::string profile_file;           // Fast DDS XML profiles (--dds-profile); empty = none
   double stall_s = 30;                // lockstep watchdog
   double discovery_timeout_s = 60;    // until every participant is ready
+  // A process started again in place of one that died (its role replays a journal): it takes a
+  // participant id beyond the topology's, so its ports are new. The dead process's shared-memory
+  // ports cannot be taken over: its peers keep them mapped and stop hearing from the new one.
+  bool rejoin = false;
   // For latency jitter: roles draw PublishOptions::delay_ms from it; the adapter only holds back.
   std::uint64_t jitter_seed = 0;
   // Called on the role's thread between messages and at least every 100 ms while waiting (also

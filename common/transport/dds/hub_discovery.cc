@@ -90,20 +90,21 @@ void apply_hub_discovery(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
   for (int peer : hubs.peers) builtin.initialPeersList.push_back(loopback(port_of(peer)));
 }
 
-HubPeers outside_hub_peers(int domain, int participants) {
+int free_participant_id(int domain, int from) {
   const rtps::PortParameters ports;
+  for (int id = from; id < from + 64; ++id) {
+    if (hub_ports_usable(ports, domain, id)) return id;
+  }
+  throw std::runtime_error("dds: no participant id from " + std::to_string(from) + " to " +
+                           std::to_string(from + 63) + " has its UDP ports free on dds.domain " +
+                           std::to_string(domain));
+}
+
+HubPeers outside_hub_peers(int domain, int participants) {
   HubPeers hubs;
   for (int id = 0; id < participants; ++id) hubs.peers.push_back(id);
-  for (int id = participants; id < participants + 64; ++id) {
-    if (hub_ports_usable(ports, domain, id)) {
-      hubs.participant_id = id;
-      return hubs;
-    }
-  }
-  throw std::runtime_error("dds.discovery hubs: no participant id from " +
-                           std::to_string(participants) + " to " +
-                           std::to_string(participants + 63) +
-                           " has its UDP ports free on dds.domain " + std::to_string(domain));
+  hubs.participant_id = free_participant_id(domain, participants);
+  return hubs;
 }
 
 bool hub_ports_below_ephemeral(int domain, int participants) {

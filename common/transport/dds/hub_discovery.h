@@ -29,6 +29,10 @@ struct HubPeers {
 void apply_hub_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
                          const HubPeers& hubs);
 
+// The first participant id from `from` on whose discovery and data ports on `domain` are free.
+// Throws std::runtime_error when none of the next 64 is.
+int free_participant_id(int domain, int from);
+
 // A participant that joins a hub run from outside (a recorder): the first id from `participants`
 // on (the run's own take 0 .. participants-1) whose ports are free, announcing itself to every
 // participant of the run, which answer it (Fast DDS replies to any participant it hears of).

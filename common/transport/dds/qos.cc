@@ -22,23 +22,32 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 
+constexpr int kExperienceRetained = 64;
+
 struct TopicQos {
   bool keep_all = false;
   int depth = 1;  // KEEP_LAST depth (per instance for keyed topics)
   bool transient_local = false;
+  // KEEP_ALL: samples kept per instance after every reader acknowledged them (0: none), so that a
+  // restarted reader gets what its dead predecessor never took.
+  int keep_all_retained = 0;
 };
 
+// Every topic a restartable role reads is transient local: the restarted process's new readers
+// get the last samples of every writer, among them the ones its predecessor died before it
+// journaled (common/app/journaled_role.h). Metrics go to the launcher alone, which is not
+// restarted.
 TopicQos topic_qos(Topic kind) {
   switch (kind) {
     case Topic::kSlot:
-      return {false, 16, false};
+      return {false, 16, true};
     case Topic::kObservation:
     case Topic::kProposal:
     case Topic::kAction:
     case Topic::kStatus:
-      return {false, 64, false};
+      return {false, 64, true};
     case Topic::kExperience:
-      return {true, 0, false};
+      return {true, 0, true, kExperienceRetained};
     case Topic::kFormation:
       return {false, 64, true};
     case Topic::kPolicy:
@@ -60,7 +69,8 @@ void apply_limits(fdds::ResourceLimitsQosPolicy& limits, const TopicQos& q) {
   limits.max_instances = kMaxInstances;
   if (q.keep_all) {
     limits.max_samples = fdds::LENGTH_UNLIMITED;
-    limits.max_samples_per_instance = fdds::LENGTH_UNLIMITED;
+    limits.max_samples_per_instance =
+        q.keep_all_retained > 0 ? q.keep_all_retained : fdds::LENGTH_UNLIMITED;
   } else {
     limits.max_samples = q.depth * kMaxInstances;
     limits.max_samples_per_instance = q.depth;
@@ -136,6 +146,7 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
   // own and never finished discovery (N = 128 stalled at exactly "100 of 130" matched). Enough for
   // every UAV the IDL allows, plus env, bs and launcher.
   qos.wire_protocol().builtin.mutation_tries = 4096;
+  if (who.participant_id >= 0) qos.wire_protocol().participant_id = who.participant_id;
 
   auto& transport = qos.transport();
   if (dds.transport == "shm") {

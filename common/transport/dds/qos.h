@@ -41,6 +41,9 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 struct ParticipantIdentity {
   std::string run_id;
   std::string self;
+  // >= 0: the participant takes this id, and the ports that follow from it, instead of the first
+  // free one (hub discovery sets its own).
+  int participant_id = -1;
 };
 
 // The run's settings on top of `qos`, the default participant profile (profiles.h): identity
