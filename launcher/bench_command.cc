@@ -61,7 +61,14 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   swarm.episodes = 1;
   swarm.out_dir = dir.string();
   swarm.discovery_timeout_s = 120.0;
+  swarm.restart_on_failure = o.restart_on_failure;
   run_swarm(config, swarm);
+  double journal_bytes = 0;
+  if (fs::exists(dir / "journal")) {
+    for (const auto& f : fs::directory_iterator(dir / "journal")) {
+      if (f.path().extension() == ".journal") journal_bytes += static_cast<double>(f.file_size());
+    }
+  }
 
   // After the swarm: its N + 2 participants in this process would count in the launcher's peak RSS.
   const SlotFloorResult floor = measure_slot_floor(config.dds, o.uavs, o.slots);
@@ -83,6 +90,8 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"slots_per_s", stepping_s > 0 ? slots / stepping_s : 0.0},
       {"slot_latency_us", {{"p50", p50}, {"p99", s["slot_latency_us"]["p99"]}}},
       {"bytes_per_slot", slots > 0 ? bytes / slots : 0.0},
+      {"restart", o.restart_on_failure ? "on-failure" : "never"},
+      {"journal_bytes_per_slot", slots > 0 ? journal_bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
       {"floor_us_p50", floor.slot_us_p50},
@@ -152,6 +161,12 @@ void add_bench_swarm(CLI::App& bench, Commands& commands) {
   cmd->add_option("--slots", a->swarm.slots, "slots to step")->check(CLI::PositiveNumber);
   add_policy_option(*cmd, a->swarm.policy);
   cmd->add_option("--out", a->swarm.out_dir, "keep the run directory here");
+  cmd->add_option_function<std::string>(
+         "--restart",
+         [a](const std::string& v) { a->swarm.restart_on_failure = v == "on-failure"; },
+         "as swarm --restart: on-failure journals every role's events (their cost is measured)")
+      ->check(CLI::IsMember({"on-failure", "never"}))
+      ->default_str("on-failure");
   commands.add(cmd, [a] {
     bench_swarm(read_config(a->config), a->swarm);
     return 0;

@@ -28,7 +28,8 @@ struct SwarmBench {
   int uavs = 3;
   int slots = 2000;
   std::string policy = "hover";
-  std::string out_dir;  // empty: a temporary directory, removed afterwards
+  std::string out_dir;             // empty: a temporary directory, removed afterwards
+  bool restart_on_failure = true;  // swarm --restart: with it, every role journals its events
 };
 void bench_swarm(const Config& config, const SwarmBench& options);
 

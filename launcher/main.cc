@@ -18,6 +18,7 @@
 #include "launcher/command.h"
 #include "launcher/config_command.h"
 #include "launcher/experiment_command.h"
+#include "launcher/journal_command.h"
 #include "launcher/plot_command.h"
 #include "launcher/record_command.h"
 #include "launcher/sim_run.h"
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   add_swarm(app, commands);
   add_collect(app, commands);
   add_record(app, commands);
+  add_journal(app, commands);
   add_bench(app, commands);
   add_bo(app, commands);
   add_config(app, commands);

@@ -22,15 +22,10 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 
-constexpr int kExperienceRetained = 64;
-
 struct TopicQos {
   bool keep_all = false;
   int depth = 1;  // KEEP_LAST depth (per instance for keyed topics)
   bool transient_local = false;
-  // KEEP_ALL: samples kept per instance after every reader acknowledged them (0: none), so that a
-  // restarted reader gets what its dead predecessor never took.
-  int keep_all_retained = 0;
 };
 
 // Every topic a restartable role reads is transient local: the restarted process's new readers
@@ -47,7 +42,11 @@ TopicQos topic_qos(Topic kind) {
     case Topic::kStatus:
       return {false, 64, true};
     case Topic::kExperience:
-      return {true, 0, true, kExperienceRetained};
+      // Not KEEP_ALL: a dead BS's reader stays matched until its lease runs out, acknowledging
+      // nothing, and a bounded KEEP_ALL history would block the UAVs' writes meanwhile (an
+      // unbounded transient local one would grow forever). The BS takes every sample on arrival,
+      // so none of 1024 per UAV is ever overwritten before its reader has it.
+      return {false, 1024, true};
     case Topic::kFormation:
       return {false, 64, true};
     case Topic::kPolicy:
@@ -69,8 +68,7 @@ void apply_limits(fdds::ResourceLimitsQosPolicy& limits, const TopicQos& q) {
   limits.max_instances = kMaxInstances;
   if (q.keep_all) {
     limits.max_samples = fdds::LENGTH_UNLIMITED;
-    limits.max_samples_per_instance =
-        q.keep_all_retained > 0 ? q.keep_all_retained : fdds::LENGTH_UNLIMITED;
+    limits.max_samples_per_instance = fdds::LENGTH_UNLIMITED;
   } else {
     limits.max_samples = q.depth * kMaxInstances;
     limits.max_samples_per_instance = q.depth;

@@ -1,0 +1,139 @@
+// Crash survival over real processes: a role process (env, BS or a UAV) killed with SIGKILL in the
+// middle of a lockstep BO-MADDPG swarm is started again by the launcher, replays its journal and
+// rejoins; the run completes with every result file byte-identical to `skyweave sim` of the same
+// configuration, summary.json names the restart, and nothing of the run is left behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "common/app/journaled_role.h"
+#include "tests/launcher/cli_util.h"
+
+namespace skyweave {
+namespace {
+
+using testing::kPaper;
+using testing::read_file;
+using testing::run_shell;
+using testing::scratch;
+namespace fs = std::filesystem;
+
+// Small networks keep the sanitizer build quick; evaluations and checkpoints are in, so every
+// result file is written.
+const std::string kArgs =
+    "--config " + kPaper +
+    " --uavs 3 --seed 7 --algo bo_maddpg --episodes 4 --eval-every 2 --eval-episodes 1 "
+    "--set episode.slots=30 --set learn.batch=16 --set learn.sync_every=7 "
+    "--set learn.checkpoint_every=2 --set learn.actor_hidden=[16,16] "
+    "--set learn.critic_hidden=[16,16]";
+
+const char* const kResults[] = {"episodes.csv", "slots.csv", "eval.csv", "decisions.csv",
+                                "checkpoints/checkpoint.bin"};
+
+// The pids of the processes whose command line holds `needle` (NUL-separated arguments joined
+// by spaces), read from /proc.
+std::set<pid_t> processes_with(const std::string& needle) {
+  std::set<pid_t> out;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_file(entry.path() / "cmdline");
+    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+    if (cmdline.find(needle) != std::string::npos) out.insert(std::stoi(name));
+  }
+  return out;
+}
+
+std::set<std::string> shm_files() {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator("/dev/shm")) out.insert(e.path().filename());
+  return out;
+}
+
+class RoleKilled : public ::testing::TestWithParam<const char*> {
+ protected:
+  static void SetUpTestSuite() {
+    sim_ = scratch("restart-sim");
+    const auto r = testing::run_skyweave("sim " + kArgs + " --out " + (sim_ / "run").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static fs::path sim_;
+};
+fs::path RoleKilled::sim_;
+
+TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
+  const std::string role = GetParam();  // "env", "bs", "uav 2"
+  std::string file = role;
+  for (char& c : file) c = c == ' ' ? '-' : c;
+  const fs::path dir = scratch("restart-" + file), run = dir / "run";
+  const std::string run_id = "restart-" + file + "-" + std::to_string(::getpid());
+  const std::set<std::string> shm_before = shm_files();
+
+  testing::CommandResult swarm;
+  std::thread launcher([&] {
+    swarm =
+        testing::run_skyweave("swarm " + kArgs + " --run-id " + run_id + " --out " + run.string());
+  });
+  // Killed once its journal reaches episode 1, slot 12: mid-episode, after a policy sync and a
+  // checkpoint-free stretch, so the restart has both training and stepping to replay.
+  const fs::path journal = run / "journal" / (file + ".journal");
+  const JournalPosition target{1, 12};
+  bool reached = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!reached && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    try {
+      const auto at = journal_position(journal);
+      reached = at && (at->episode > target.episode ||
+                       (at->episode == target.episode && at->slot >= target.slot));
+    } catch (const std::exception&) {
+      // A record being written: read again.
+    }
+  }
+  const std::set<pid_t> victims = processes_with("--journal " + journal.string());
+  if (reached && victims.size() == 1) ::kill(*victims.begin(), SIGKILL);
+  launcher.join();
+  ASSERT_TRUE(reached) << "the journal of " << role << " never reached episode 1, slot 12\n"
+                       << swarm.output;
+  ASSERT_EQ(victims.size(), 1u) << "processes of " << role << " found: " << victims.size();
+  ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
+
+  for (const char* f : kResults) {
+    const std::string a = read_file(sim_ / "run" / f), b = read_file(run / f);
+    ASSERT_GT(a.size(), 50u) << f;
+    EXPECT_TRUE(a == b) << f << " differs from sim's";
+  }
+  const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+  ASSERT_EQ(summary.at("restarts").size(), 1u) << summary.dump(2);
+  const auto& restart = summary["restarts"][0];
+  EXPECT_EQ(restart.at("role"), role);
+  EXPECT_EQ(restart.at("cause"), "killed by signal 9 (SIGKILL)");
+  // Killed at or after the target, and before the end of the next episode.
+  const int episode = restart.at("episode"), slot = restart.at("slot");
+  EXPECT_TRUE(episode == 1 ? slot >= 12 : episode == 2) << restart.dump();
+  EXPECT_NE(read_file(run / "logs" / (file + ".log")).find("restarted: replayed"),
+            std::string::npos);
+  // Nothing of the run is left: no process, no shared-memory file.
+  EXPECT_TRUE(processes_with("--run-id " + run_id).empty());
+  std::set<std::string> left;
+  for (const auto& f : shm_files()) {
+    if (!shm_before.count(f)) left.insert(f);
+  }
+  EXPECT_TRUE(left.empty()) << left.size() << " new files in /dev/shm, e.g. " << *left.begin();
+}
+
+INSTANTIATE_TEST_SUITE_P(Roles, RoleKilled, ::testing::Values("env", "bs", "uav 2"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           return name == "uav 2" ? std::string("uav2") : name;
+                         });
+
+}  // namespace
+}  // namespace skyweave
