@@ -103,6 +103,9 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   Config config = base;
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
   config.dds.discovery = pick_discovery(base.dds, profile);
+  // A child that is started again must not find its peers' writers blocked on the dead one's
+  // data-sharing slots (qos.cc data_sharing_allowed).
+  if (options.restart_on_failure) config.dds.data_sharing = "off";
   // Held until the swarm is over: no other launcher takes the domain meanwhile.
   const PickedDomain picked = pick_domain(base, run_id, config.dds.discovery);
   config.dds.domain = picked.domain;

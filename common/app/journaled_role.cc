@@ -75,6 +75,37 @@ std::optional<JournalPosition> journal_position(const std::filesystem::path& jou
   return std::nullopt;
 }
 
+std::vector<std::string> describe_journal(const std::filesystem::path& journal) {
+  const JournalContents contents = read_journal(journal);
+  const dds::MessageCodec codec;
+  std::vector<std::string> out;
+  for (const JournalRecord& r : contents.records) {
+    if (r.kind == kStart) {
+      out.push_back("start");
+    } else if (r.kind == kDeadline) {
+      out.push_back("deadline " + std::to_string(time_of(r.payload)));
+    } else if (r.kind == kMessage) {
+      const Message m = codec.decode(r.payload);
+      std::string text = topic_name(topic_of(m));
+      std::visit(
+          [&](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (requires { s.uav(); }) text += " uav " + std::to_string(s.uav());
+            if constexpr (requires { s.episode(); }) {
+              text += " episode " + std::to_string(s.episode());
+            }
+            if constexpr (requires { s.slot(); }) text += " slot " + std::to_string(s.slot());
+            if constexpr (std::is_same_v<T, msg::Ready> || std::is_same_v<T, msg::Metrics>) {
+              text += " from " + s.source().to_string();
+            }
+          },
+          m);
+      out.push_back(std::move(text));
+    }
+  }
+  return out;
+}
+
 JournaledRole::JournaledRole(Role& role, const std::filesystem::path& file)
     : role_(role), existing_(read_journal(file)) {
   writer_.emplace(file);

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <vector>
 
 #include "common/io/journal.h"
 #include "common/transport/dds/message_codec.h"
@@ -39,6 +40,10 @@ struct JournalPosition {
   bool operator==(const JournalPosition&) const = default;
 };
 std::optional<JournalPosition> journal_position(const std::filesystem::path& journal);
+
+// One journaled event as text: "start", "deadline 1797470559951000000", or a message's topic with
+// its episode, slot and UAV where it has them ("skyweave/policy uav 2 slot 14").
+std::vector<std::string> describe_journal(const std::filesystem::path& journal);
 
 class JournaledRole final : public Role {
  public:

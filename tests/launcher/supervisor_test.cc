@@ -16,10 +16,13 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "common/transport/dds/shm_cleanup.h"
 
@@ -50,6 +53,41 @@ bool wait_until(Done done, std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(5ms);
   }
   return true;
+}
+
+TEST(Supervisor, AFailureHandlerStartsTheChildAgainUntilItGivesUp) {
+  const fs::path dir = fresh_dir("restart");
+  const std::string marker = (dir / "second-life").string();
+  // "bs" fails once (no marker yet) and succeeds when started again; "uav 1" always fails, and
+  // the handler lets it die 3 times before it reports its own verdict.
+  std::vector<std::string> causes;
+  int uav_deaths = 0;
+  Supervisor supervisor(
+      {{"bs",
+        {"/bin/sh", "-c",
+         "if [ -f " + marker + " ]; then exit 0; fi; touch " + marker + "; exit 5"},
+        {},
+        ""},
+       {"uav 1", {"/bin/sh", "-c", "kill -9 $$"}, {}, ""}},
+      [&](const ChildSpec& child, const std::string& cause) -> std::optional<std::string> {
+        causes.push_back(child.name + ": " + cause);
+        if (child.name == "uav 1" && ++uav_deaths == 3) return "uav 1 gave up";
+        return std::nullopt;
+      });
+  supervisor.start();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        supervisor.poll();
+        return !supervisor.failures().empty();
+      },
+      5s));
+  supervisor.stop_all(500ms);
+  EXPECT_EQ(supervisor.failures(), std::vector<std::string>{"uav 1 gave up"});
+  // bs once, uav 1 three times; the handler is told the cause without the child's name.
+  EXPECT_EQ(std::count(causes.begin(), causes.end(), "bs: exited with status 5"), 1);
+  EXPECT_EQ(std::count(causes.begin(), causes.end(), "uav 1: killed by signal 9 (SIGKILL)"), 3);
+  EXPECT_EQ(causes.size(), 4u);
+  EXPECT_TRUE(fs::exists(marker));
 }
 
 TEST(Supervisor, PollNamesTheChildAndHowItFailed) {

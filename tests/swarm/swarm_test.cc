@@ -226,6 +226,7 @@ std::vector<pid_t> processes_with(const std::string& needle) {
   return pids;
 }
 
+// With --restart never (with the default, the UAV is started again: restart_test.cc).
 TEST(Swarm, KillingAUavStopsTheSwarmNamingItAndLeavesNothingBehind) {
   const fs::path dir = scratch("swarm-kill");
   const std::string run_id = "kill-test-" + std::to_string(::getpid());
@@ -234,7 +235,8 @@ TEST(Swarm, KillingAUavStopsTheSwarmNamingItAndLeavesNothingBehind) {
   std::thread launcher([&] {
     result = run_skyweave("swarm --config " + kPaper +
                           " --episodes 1000 --policy random "
-                          "--set latency.u2b_ms=5 --set clock.stall_s=10 --run-id " +
+                          "--set latency.u2b_ms=5 --set clock.stall_s=10 --restart never "
+                          "--run-id " +
                           run_id + " --out " + (dir / "run").string());
   });
   // Wait until the run is stepping (episode rows appear), then kill uav 2.
