@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/io/run_directory.h"
+#include "common/io/run_state.h"
 #include "common/protocol/topic_use.h"
 #include "common/transport/topology.h"
 #include "launcher/collector.h"
@@ -31,6 +32,7 @@ DdsOptions launcher_dds_options(const Config& config, const std::string& run_id,
 void run_collect(const Config& config, const CollectOptions& o) {
   if (o.run_id.empty()) throw std::invalid_argument("collect needs the run's --run-id");
   RunDirectory run(o.out_dir);
+  RunStateMarker state(run, "collect");
   // The roles were started by hand: the domain and discovery are the configuration's as given.
   write_run_file(run, config,
                  RunRecord{"collect", o.run_id, o.episodes, "",
@@ -45,10 +47,17 @@ void run_collect(const Config& config, const CollectOptions& o) {
   try {
     run_role_over_dds(collector, dds);
   } catch (const std::exception& e) {
-    collector.write_summary(true, std::string("collect stopped: ") + e.what());
+    const std::string error = std::string("collect stopped: ") + e.what();
+    collector.write_summary(true, error);
+    if (interrupt.requested()) {
+      state.interrupt(error);
+    } else {
+      state.fail(error);
+    }
     throw;
   }
   collector.write_summary();
+  state.complete();
 }
 
 void add_collect(CLI::App& app, Commands& commands) {

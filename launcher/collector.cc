@@ -43,7 +43,8 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
 
 std::filesystem::path Collector::prepare(RunDirectory& run, const std::string& name,
                                          const std::string& header, int resumed_after) {
-  if (resumed_after < 0) {
+  // A run that starts over (resumed after 0 episodes) may have been killed before the file was.
+  if (resumed_after <= 0) {
     run.write_file(name, header);
   } else {
     run.keep_rows_before_episode(name, resumed_after);

@@ -25,7 +25,7 @@ struct CollectorOptions {
   int episodes = 1;
   bool progress = true;
   // A resumed run (`--resume`): the training episodes already done. The run directory's files are
-  // kept up to them and continued; -1 = a new run.
+  // kept up to them and continued (0: written afresh, config.yaml kept); -1 = a new run.
   int resumed_after = -1;
 };
 

@@ -46,8 +46,13 @@ int draw_experiment(const ExperimentSpec& spec, const std::vector<ExperimentRun>
   }
   in.tables = root / "tables";
   for (const ExperimentRun& run : runs) {
-    if (run_state(run.out, run.episodes) == RunState::kFinished) {
+    const RunState state = run_state(run.out, run.episodes);
+    if (state == RunState::kFinished) {
       in.runs.push_back({run.variant, run.seed, run.out});
+    } else if (state == RunState::kPartial || state == RunState::kRunning) {
+      // Its files end where it stopped (or where it is now): drawing them would mix lengths.
+      std::cerr << fmt::format("skyweave experiment draw {}: {}: left out\n", spec.name,
+                               run_state_text(run.out));
     }
   }
   std::cerr << fmt::format("skyweave experiment draw {}: {} of {} runs finished\n", spec.name,

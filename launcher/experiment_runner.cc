@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/io/run_state.h"
 #include "common/protocol/episode_schedule.h"
 #include "launcher/supervisor.h"
 
@@ -84,9 +85,28 @@ std::string minutes_seconds(double s) {
 
 }  // namespace
 
+std::string run_state_text(const std::filesystem::path& dir) {
+  try {
+    const RunStateRecord state = read_run_state(dir);
+    if (state.status != RunStatus::kUnmarked) return describe_run_state(dir, state);
+  } catch (const std::runtime_error& e) {
+    return dir.string() + " is not finished (" + e.what() + ")";
+  }
+  return dir.string() + " is not finished (no summary.json of all its episodes)";
+}
+
 RunState run_state(const std::filesystem::path& dir, int episodes) {
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec)) return RunState::kAbsent;
+  RunStatus status = RunStatus::kUnmarked;
+  try {
+    status = read_run_state(dir).status;
+  } catch (const std::runtime_error&) {
+    return RunState::kPartial;  // a state.json that is no run state: nothing to trust
+  }
+  if (status == RunStatus::kRunning) return RunState::kRunning;
+  // Unmarked: a directory of a build before state.json, judged by its summary alone.
+  if (status != RunStatus::kComplete && status != RunStatus::kUnmarked) return RunState::kPartial;
   const auto summary = read_json(dir / "summary.json");
   const auto run = read_json(dir / "run.json");
   if (!summary || !run || !summary->is_object() || !run->is_object()) return RunState::kPartial;
@@ -104,7 +124,12 @@ ExperimentOutcome run_experiment(const std::string& name, const std::vector<Expe
                                  const RunnerOptions& options) {
   const int total = static_cast<int>(runs.size());
   for (const auto& run : runs) {
-    if (run_state(run.out, run.episodes) == RunState::kFinishedOtherLength) {
+    const RunState state = run_state(run.out, run.episodes);
+    if (state == RunState::kRunning) {
+      throw std::invalid_argument("experiment error: " + run_state_text(run.out) +
+                                  ": another process runs it (wait for it or give another --out)");
+    }
+    if (state == RunState::kFinishedOtherLength) {
       throw std::invalid_argument("experiment error: " + run.out.string() +
                                   " holds a finished run of another number of episodes than " +
                                   std::to_string(run.episodes) +
@@ -116,7 +141,7 @@ ExperimentOutcome run_experiment(const std::string& name, const std::vector<Expe
     const RunState state = run_state(runs[i].out, runs[i].episodes);
     if (state == RunState::kFinished) continue;
     if (state == RunState::kPartial) {
-      spdlog::info("{}: {} is not finished: removing it to redo it", name, runs[i].out.string());
+      spdlog::info("{}: {}: removing it to redo it", name, run_state_text(runs[i].out));
       std::filesystem::remove_all(runs[i].out);
     }
     todo.push_back(i);

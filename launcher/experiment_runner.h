@@ -27,12 +27,18 @@ double sim_slots_per_second(Algo algo);
 double estimated_run_seconds(const Config& config, int episodes,
                              RunCommand command = RunCommand::kSim);
 
-// A run directory is finished when its summary.json has no `error` and counts as many episodes
-// as its run.json (both written whole, summary.json last, when the sim ends) and as `episodes`;
-// finished with another length when the two agree on another count (e.g. a --quick run).
-// Absent: no directory. Anything else (killed mid-run, failed) is partial.
-enum class RunState { kAbsent, kPartial, kFinished, kFinishedOtherLength };
+// A run directory is finished when its state.json (common/io/run_state.h) says complete, its
+// summary.json has no `error` and counts as many episodes as its run.json (all written whole,
+// summary.json and then state.json last, when the sim ends) and as `episodes`; finished with
+// another length when the two agree on another count (e.g. a --quick run). A directory without
+// state.json (of an older build) is judged by the rest alone. Absent: no directory. Running:
+// another process runs it now (it holds the lock of state.json). Anything else (interrupted,
+// failed) is partial.
+enum class RunState { kAbsent, kPartial, kRunning, kFinished, kFinishedOtherLength };
 RunState run_state(const std::filesystem::path& dir, int episodes);
+
+// "runs/x is interrupted (skyweave sim, pid ...)": what a message says of an unfinished run.
+std::string run_state_text(const std::filesystem::path& dir);
 
 struct RunnerOptions {
   int jobs = 1;
@@ -41,7 +47,8 @@ struct RunnerOptions {
 
 // Runs every run of `runs` that is not finished (a partial directory is removed first), `jobs`
 // at a time. Throws std::invalid_argument, before running anything, when a run directory holds a
-// finished run of another length: that is another experiment's result, not ours to remove.
+// finished run of another length (that is another experiment's result, not ours to remove) or a
+// run another process is running.
 // Each child's output goes to OUT/NAME/logs/ID.log (the run's parent folder).
 // `estimates` (seconds, one per run) give the first line's estimate; the ETA after each run
 // scales them by the pace of the runs finished so far. Progress on stderr. A failed run does not

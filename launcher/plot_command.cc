@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "common/io/run_state.h"
 #include "launcher/python.h"
 
 namespace skyweave {
@@ -19,6 +20,21 @@ std::string plot_script() {
 }
 
 int run_plot(const std::string& dir) {
+  // A run that is still going or was killed has files that end where it is or stopped: drawn,
+  // its curves would pass for a finished run's.
+  try {
+    const RunStateRecord state = read_run_state(dir);
+    if (state.status == RunStatus::kRunning || state.status == RunStatus::kInterrupted) {
+      std::cerr << "skyweave plot: error: " << describe_run_state(dir, state)
+                << ": not a finished run; plot it once it has ended (an interrupted training run: "
+                   "skyweave sim|swarm --resume "
+                << dir << ")\n";
+      return 2;
+    }
+  } catch (const std::runtime_error& e) {
+    std::cerr << "skyweave plot: error: " << e.what() << "\n";
+    return 2;
+  }
   const std::string script = plot_script();
   if (::access(script.c_str(), R_OK) != 0) {
     std::cerr << "skyweave plot: error: cannot read the plot script " << script << ": "

@@ -16,7 +16,8 @@ std::string plot_script();
 
 // Runs `PYTHON SCRIPT DIR`, its stdout and stderr those of this process, and returns its exit
 // code: 0 done, 1 matplotlib missing (or the script or interpreter cannot be run), 2 a bad run
-// directory.
+// directory; also, without running the script, one whose state.json (common/io/run_state.h) says
+// running or interrupted.
 int run_plot(const std::string& dir);
 
 // `skyweave plot DIR` on `app`; its exit code is run_plot's.

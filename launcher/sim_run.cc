@@ -9,6 +9,7 @@
 #include "bs_agent/bs_role.h"
 #include "bs_agent/checkpoint_files.h"
 #include "common/io/run_directory.h"
+#include "common/io/run_state.h"
 #include "common/transport/inprocess/bus.h"
 #include "common/transport/topology.h"
 #include "environment/env_role.h"
@@ -32,6 +33,7 @@ void run_sim(const Config& config, const SimOptions& options) {
   }
   RunDirectory run =
       options.resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
+  RunStateMarker state(run, "sim");
   BsRole bs(config, run_id, options.episodes, checkpoint_sink(run.path() / "checkpoints"),
             options.payload);
   const RunRecord record{"sim", run_id, options.episodes, options.policy, std::nullopt};
@@ -51,12 +53,15 @@ void run_sim(const Config& config, const SimOptions& options) {
   try {
     bus.run();
   } catch (const std::exception& e) {
-    collector.write_summary(false, std::string("sim stopped: ") + e.what());
+    const std::string error = std::string("sim stopped: ") + e.what();
+    collector.write_summary(false, error);
+    state.fail(error);
     throw;
   }
   // In lockstep the virtual clock never moves, so a slot "latency" would read 0: leave it null,
   // as in docs/outputs.md for figures only a distributed run can measure.
   collector.write_summary(config.clock.mode == ClockMode::kRealtime);
+  state.complete();
 }
 
 void add_sim(CLI::App& app, Commands& commands) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/io/run_directory.h"
+#include "common/io/run_state.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
@@ -93,7 +94,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   // The children are told the same file whatever their working directory.
   if (!options.dds_profile.empty())
     options.dds_profile = std::filesystem::absolute(options.dds_profile).string();
-  const bool resume = !options.resume_file.empty();
+  const bool resume = options.resume;
   // A bad --out is a bad command line: refused before a domain is taken or anything is written.
   if (!resume) RunDirectory::require_new(options.out_dir);
   // Also reads FASTRTPS_DEFAULT_PROFILES_FILE: a bad file stops the run before any child starts.
@@ -107,6 +108,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   const int n = config.scenario.uavs.count;
 
   RunDirectory run = resume ? RunDirectory::reopen(options.out_dir) : RunDirectory(options.out_dir);
+  RunStateMarker state(run, "swarm");
   const RunRecord record{"swarm", run_id, options.episodes, options.policy,
                          RunDds{config.dds.domain, config.dds.discovery, options.dds_profile}};
   record_run(run, config, record,
@@ -161,8 +163,8 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
                               std::to_string(options.start.train_slot)}));
   }
 
-  // Segments left by an earlier run whose launcher was itself killed (its children died with it,
-  // through PDEATHSIG, but nobody cleaned up after them).
+  // Segments left by an earlier run whose processes were killed too hard to clean up after
+  // themselves (a launcher's death alone leaves nothing: its children remove what it left).
   remove_stale_fastdds_shm();
   InterruptFlag interrupt;
   Supervisor supervisor(std::move(children));
@@ -195,9 +197,15 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
     const std::string error =
         "swarm stopped: " + failure + " (logs in " + (run.path() / "logs").string() + ")";
     collector.write_summary(true, error);
+    if (interrupt.requested()) {
+      state.interrupt(error);
+    } else {
+      state.fail(error);
+    }
     throw std::runtime_error(error);
   }
   collector.write_summary();
+  state.complete();
 }
 
 void add_swarm(CLI::App& app, Commands& commands) {
@@ -221,6 +229,7 @@ void add_swarm(CLI::App& app, Commands& commands) {
     swarm.episodes = plan ? plan->episodes : a->run.episodes;
     swarm.out_dir = plan ? a->run.resume : a->run.out.empty() ? default_out("swarm") : a->run.out;
     if (plan) {
+      swarm.resume = true;
       swarm.resume_file = plan->checkpoint.string();
       swarm.start = plan->start;
     }

@@ -20,12 +20,15 @@ struct SwarmOptions {
   std::string dds_profile;
   std::string run_id;  // empty: "swarm-PID-MILLISECONDS"
   double discovery_timeout_s = 60.0;
-  // A resumed run: the checkpoint file the BS restores and where the run starts.
+  // A resumed run (`--resume`): out_dir is continued from `start`; the BS restores resume_file,
+  // which is empty when the run starts over (an interrupted run without a checkpoint).
+  bool resume = false;
   std::string resume_file;
   StartPoint start;
 };
 
-// Throws std::runtime_error naming the failed process ("uav 2 was killed by signal 9 (SIGKILL)").
+// Throws std::runtime_error naming the failed process ("uav 2 was killed by signal 9 (SIGKILL)"),
+// std::invalid_argument when another process runs out_dir's run. DIR/state.json says how it ended.
 void run_swarm(const Config& config, const SwarmOptions& options);
 
 // `skyweave swarm` on `app`: the run options (common_options.h), --policy and the options of

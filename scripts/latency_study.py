@@ -30,6 +30,14 @@ def main():
         if not (os.path.isfile(os.path.join(run, "eval.csv")) and
                 os.path.isfile(os.path.join(run, "summary.json"))):
             continue
+        # A run still going or killed (docs/outputs.md, state.json) is no result yet.
+        state_file = os.path.join(run, "state.json")
+        if os.path.isfile(state_file):
+            with open(state_file) as f:
+                state = json.load(f).get("state")
+            if state != "complete":
+                print(f"{run}: state.json says {state}: left out", file=sys.stderr)
+                continue
         with open(os.path.join(run, "summary.json")) as f:
             summary = json.load(f)
         episodes, rewards = read_eval(os.path.join(run, "eval.csv"))

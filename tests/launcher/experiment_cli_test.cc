@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/io/run_state.h"
 #include "launcher/experiment_runner.h"
 #include "tests/launcher/cli_util.h"
 
@@ -162,6 +163,31 @@ TEST(ExperimentRunState, FinishedNeedsASummaryWithoutErrorAndTheRunsEpisodes) {
   EXPECT_EQ(run_state(dir, 3), RunState::kFinished);
   EXPECT_EQ(run_state(dir, 5), RunState::kFinishedOtherLength);
   write_file(dir / "summary.json", R"({"episodes": 2})");  // run.json says 3
+  EXPECT_EQ(run_state(dir, 3), RunState::kPartial);
+}
+
+TEST(ExperimentRunState, StateJsonDecidesOverTheSummary) {
+  const fs::path dir = scratch("experiment-state-json");
+  write_file(dir / "run.json", R"({"episodes": 3})");
+  write_file(dir / "summary.json", R"({"episodes": 3})");
+  EXPECT_EQ(run_state(dir, 3), RunState::kFinished);  // no state.json: an older build's directory
+  {
+    RunStateMarker marker(RunDirectory::reopen(dir), "sim");
+    EXPECT_EQ(run_state(dir, 3), RunState::kRunning);  // another process runs it: not ours to touch
+    marker.complete();
+    EXPECT_EQ(run_state(dir, 3), RunState::kFinished);
+  }
+  { RunStateMarker marker(RunDirectory::reopen(dir), "sim"); }  // a resume killed: interrupted
+  EXPECT_EQ(run_state(dir, 3), RunState::kPartial);             // though the summary says finished
+  EXPECT_NE(run_state_text(dir).find(dir.string() + " is interrupted (skyweave sim, pid "),
+            std::string::npos)
+      << run_state_text(dir);
+  {
+    RunStateMarker marker(RunDirectory::reopen(dir), "sim");
+    marker.fail("sim stopped: x");
+  }
+  EXPECT_EQ(run_state(dir, 3), RunState::kPartial);
+  write_file(dir / "state.json", "{\"state\": 1}");
   EXPECT_EQ(run_state(dir, 3), RunState::kPartial);
 }
 
