@@ -92,7 +92,8 @@ class Fd {
 [[noreturn]] void exec_child(pid_t launcher, int report_fd, int stdin_fd, int log_fd,
                              const char* program, char* const* argv, char* const* envp) {
   if (::setpgid(0, 0) != 0) child_fail(report_fd, 0);
-  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) child_fail(report_fd, 1);
+  // SIGTERM, not SIGKILL: the role programs then end in order and leave no shared memory behind.
+  if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) child_fail(report_fd, 1);
   // The launcher may have died between fork() and prctl(): then no signal would ever come.
   if (::getppid() != launcher) ::_exit(127);
   // Dispositions the launcher set (ignored SIGPIPE, our InterruptFlag handlers) and its blocked

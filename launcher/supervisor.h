@@ -22,9 +22,11 @@ struct ChildSpec {
 };
 
 // Each child runs in a process group of its own, so the terminal's Ctrl-C reaches only the
-// launcher, which then decides the order of shutdown; and with PR_SET_PDEATHSIG, so that a
-// launcher killed by SIGKILL takes its children with it. start() must therefore be called from a
-// thread that lives as long as the children (the kernel ties PDEATHSIG to the forking thread).
+// launcher, which then decides the order of shutdown; and with PR_SET_PDEATHSIG(SIGTERM), so that
+// a launcher killed by SIGKILL takes its children with it: the role programs end in order on
+// SIGTERM (common/app/termination.h), a child that ignores it outlives the launcher. start() must
+// therefore be called from a thread that lives as long as the children (the kernel ties
+// PDEATHSIG to the forking thread).
 class Supervisor {
  public:
   explicit Supervisor(std::vector<ChildSpec> children);
@@ -74,7 +76,7 @@ class Supervisor {
 // orderly stop_all() instead of killing the launcher mid-write. A signal handler gets no context
 // pointer, so the flag has to be process-wide: this is the one piece of global mutable state, and
 // only one InterruptFlag may exist at a time. A second signal restores the default action and
-// re-raises it, so a hung shutdown can still be interrupted (the children then die of PDEATHSIG).
+// re-raises it, so a hung shutdown can still be interrupted (the children then get PDEATHSIG).
 class InterruptFlag {
  public:
   InterruptFlag();   // installs the handlers; throws std::logic_error if one is already installed

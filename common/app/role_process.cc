@@ -8,6 +8,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "common/app/termination.h"
 #include "common/protocol/topic_use.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/topology.h"
@@ -102,6 +103,8 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
                a.dds_profile.empty() ? "" : ", XML profiles " + a.dds_profile);
   spdlog::info("{}: {}", role->name(), build_summary(who));
   TransportStats stats;
+  // From here on a participant may exist: SIGTERM and SIGINT end the run in order.
+  TerminationSignal termination;
   try {
     DdsOptions options;
     options.run_id = a.run_id;
@@ -111,9 +114,11 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     options.profile_file = a.dds_profile;
     options.stall_s = config.clock.stall_s;
     options.discovery_timeout_s = a.discovery_timeout_s;
+    options.watchdog = [&] { return termination.stop_reason(); };
     LoggedRole logged(*role);
     run_role_over_dds(logged, options, &stats);
   } catch (const std::exception& e) {
+    if (termination.requested()) termination.end(role->name(), a.run_id);
     std::cerr << who << " (" << role->name() << "): error: " << e.what() << "\n";
     return 1;
   }
@@ -123,6 +128,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     bytes += t.bytes_written;
     taken += t.samples_taken;
   }
+  if (termination.requested()) termination.end(role->name(), a.run_id);
   spdlog::info("{}: run {} done after {:.1f} s: wrote {} samples ({} bytes), took {}", role->name(),
                a.run_id, seconds_since(started), written, bytes, taken);
   return 0;

@@ -1,9 +1,11 @@
 // The command line and main loop shared by the role executables (skyweave-env, skyweave-uav,
 // skyweave-bs): `--config FILE --run-id R [--set K=V]... [--dds-profile FILE]` plus the role's own
 // options, then the role over Fast DDS until the run ends. Exit codes: 0 the run ended, 1 a runtime
-// failure (stall, discovery timeout, DDS error), 2 a bad command line or configuration. Logs on
-// stderr through spdlog at SPDLOG_LEVEL: what the process is (role, run, domain, build), when the
-// run's processes were all ready, and how the run ended.
+// failure (stall, discovery timeout, DDS error), 2 a bad command line or configuration. SIGTERM or
+// SIGINT ends the run in order, leaving no shared memory behind, and the process then dies of that
+// signal; of SIGALRM if that took over 3 s (common/app/termination.h). Logs on stderr through
+// spdlog at SPDLOG_LEVEL: what the process is (role, run, domain, build), when the run's processes
+// were all ready, and how the run ended.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -173,8 +173,21 @@ TEST(Supervisor, ChildrenDieWhenTheLauncherIsKilled) {
       wait_until([&] { return ::waitpid(child, &status, WNOHANG) == child; }, 1000ms);
   ::prctl(PR_SET_CHILD_SUBREAPER, 0);
   ASSERT_TRUE(reaped) << "the child outlived its launcher";
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  // SIGTERM, which the role programs turn into an orderly end (common/app/termination.h).
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
   EXPECT_TRUE(gone(child));
+}
+
+TEST(Supervisor, AChildThatEndsInOrderOnSigtermIsStoppedNotFailed) {
+  // Like a role program: SIGTERM handled, then an exit of its own, status 1 here.
+  Supervisor supervisor(
+      {{"uav 1", {"/bin/sh", "-c", "trap 'sleep 0.1; exit 1' TERM; sleep 30 & wait"}, {}, ""}});
+  supervisor.start();
+  std::this_thread::sleep_for(50ms);  // let the shell install its trap
+  supervisor.stop_all(2000ms);
+  EXPECT_TRUE(gone(supervisor.pids().at(0)));
+  EXPECT_TRUE(supervisor.failures().empty()) << supervisor.failures().front();
+  EXPECT_FALSE(supervisor.poll());
 }
 
 TEST(SupervisorInterruptFlag, SigintSetsTheFlagInsteadOfKilling) {
