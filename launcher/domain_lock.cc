@@ -24,6 +24,11 @@ std::optional<DomainLock> DomainLock::try_take(int domain) {
   return DomainLock(fd);
 }
 
+void DomainLock::share_with_children() const {
+  // A flock belongs to the open file: it lasts while any process has the descriptor open.
+  if (fd_ >= 0) ::fcntl(fd_, F_SETFD, 0);
+}
+
 DomainLock::~DomainLock() {
   if (fd_ >= 0) ::close(fd_);
 }

@@ -1,7 +1,9 @@
 // A DDS domain held by this launcher for as long as its swarm runs: an advisory lock file per
 // domain (flock, released by the kernel when the process ends, kill -9 included), so that swarms
 // started at the same instant on one host (an experiment's jobs) never pick the same domain
-// between checking its ports and binding them.
+// between checking its ports and binding them. Shared with the swarm's children
+// (share_with_children), it is held until the last process of the run is gone: after a kill -9
+// of the launcher its children still hold their ports while they end.
 #pragma once
 
 #include <optional>
@@ -18,6 +20,9 @@ class DomainLock {
   DomainLock& operator=(DomainLock&&) = delete;
   DomainLock(const DomainLock&) = delete;
   ~DomainLock();
+
+  // The processes this one starts from now on keep the lock open (and so held) across exec.
+  void share_with_children() const;
 
  private:
   explicit DomainLock(int fd) : fd_(fd) {}

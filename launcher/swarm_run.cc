@@ -51,7 +51,7 @@ std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& pr
 // dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
 // not share a domain; Fast DDS maps domains above 232 to invalid UDP ports. With hub discovery
 // every process has fixed ports, so a domain whose ports another run holds is passed over, and
-// the domain is held (DomainLock) until the swarm ends.
+// the domain is held (DomainLock) until the swarm's last process has ended.
 struct PickedDomain {
   int domain = 0;
   std::optional<DomainLock> lock;
@@ -166,6 +166,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   // Segments left by an earlier run whose processes were killed too hard to clean up after
   // themselves (a launcher's death alone leaves nothing: its children remove what it left).
   remove_stale_fastdds_shm();
+  if (picked.lock) picked.lock->share_with_children();
   InterruptFlag interrupt;
   Supervisor supervisor(std::move(children));
   std::string failure;
