@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/app/journaled_role.h"
+#include "common/app/termination.h"
 #include "common/protocol/topic_use.h"
 #include "common/transport/dds/dds_transport.h"
 #include "common/transport/topology.h"
@@ -116,6 +117,8 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
                a.dds_profile.empty() ? "" : ", XML profiles " + a.dds_profile);
   spdlog::info("{}: {}", role->name(), build_summary(who));
   TransportStats stats;
+  // From here on a participant may exist: SIGTERM and SIGINT end the run in order.
+  TerminationSignal termination;
   try {
     DdsOptions options;
     options.run_id = a.run_id;
@@ -125,6 +128,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     options.profile_file = a.dds_profile;
     options.stall_s = config.clock.stall_s;
     options.discovery_timeout_s = a.discovery_timeout_s;
+    options.watchdog = [&] { return termination.stop_reason(); };
     std::optional<JournaledRole> journaled;
     if (!a.journal.empty()) {
       journaled.emplace(*role, a.journal);
@@ -138,6 +142,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
                    journaled->journal_bytes(), journaled->dropped_as_journaled());
     }
   } catch (const std::exception& e) {
+    if (termination.requested()) termination.end(role->name(), a.run_id);
     std::cerr << who << " (" << role->name() << "): error: " << e.what() << "\n";
     return 1;
   }
@@ -147,6 +152,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     bytes += t.bytes_written;
     taken += t.samples_taken;
   }
+  if (termination.requested()) termination.end(role->name(), a.run_id);
   spdlog::info("{}: run {} done after {:.1f} s: wrote {} samples ({} bytes), took {}", role->name(),
                a.run_id, seconds_since(started), written, bytes, taken);
   return 0;
