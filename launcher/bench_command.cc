@@ -50,9 +50,8 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   config.waypoints.clear();
   config.scenario.episode_slots = o.slots;
   config.clock.mode = ClockMode::kLockstep;
-  // The floor and the round trip over what the swarm runs on (swarm_run: no data sharing when
-  // children are restarted).
-  if (o.restart_on_failure) config.dds.data_sharing = "off";
+  // The floor and the round trip over the transport the swarm runs on.
+  config.dds.transport = swarm_transport(config.dds, o.restart_on_failure);
 
   const PingPongResult rtt = measure_pingpong(config.dds, 1000);
   const bool temporary = o.out_dir.empty();

@@ -39,9 +39,9 @@ std::optional<std::string> Restarts::on_failure(const ChildSpec& child, const st
                               at ? static_cast<int>(at->slot) : -1, cause});
   spdlog::warn("swarm: {} {} {}; starting it again on its journal", child.name,
                cause.starts_with("killed") ? "was " + cause : cause, position_text(at));
-  // The dead participant's shared-memory files stay: its successor opens the same ports, which
-  // the others still have mapped (removed, it would listen on new files nobody writes to). The
-  // launcher removes what is stale when the run ends.
+  // The dead participant's shared-memory files stay while its peers have them mapped; its
+  // successor takes a participant id of its own (DdsOptions::rejoin), so new ports. The run's
+  // files are removed when it ends.
   return std::nullopt;
 }
 

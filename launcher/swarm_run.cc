@@ -87,6 +87,17 @@ PickedDomain pick_domain(const Config& c, const std::string& run_id, const std::
 
 }  // namespace
 
+std::string swarm_transport(const DdsConfig& dds, bool restart_on_failure) {
+  if (!restart_on_failure) return dds.transport;
+  if (dds.transport == "shm") {
+    throw std::invalid_argument(
+        "dds.transport shm does not go with --restart on-failure: a process killed outright "
+        "leaves its shared-memory port holding its peers' buffers; use udp (or default), or "
+        "--restart never");
+  }
+  return "udp";
+}
+
 std::string program_dir() {
   return std::filesystem::canonical("/proc/self/exe").parent_path().string();
 }
@@ -103,10 +114,8 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   const dds::ProfileDiscovery profile = dds::default_profile_discovery(options.dds_profile);
   Config config = base;
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
-  config.dds.discovery = pick_discovery(base.dds, profile);
-  // A child that is started again must not find its peers' writers blocked on the dead one's
-  // data-sharing slots (qos.cc data_sharing_allowed).
-  if (options.restart_on_failure) config.dds.data_sharing = "off";
+  config.dds.transport = swarm_transport(base.dds, options.restart_on_failure);
+  config.dds.discovery = pick_discovery(config.dds, profile);
   // Held until the swarm is over: no other launcher takes the domain meanwhile.
   const PickedDomain picked = pick_domain(base, run_id, config.dds.discovery);
   config.dds.domain = picked.domain;

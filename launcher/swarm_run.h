@@ -36,6 +36,12 @@ struct SwarmOptions {
 // std::invalid_argument when another process runs out_dir's run. DIR/state.json says how it ended.
 void run_swarm(const Config& config, const SwarmOptions& options);
 
+// The Fast DDS transport of a swarm's processes. A swarm that restarts its children runs over UDP:
+// a process killed outright leaves its shared-memory port holding buffers of its peers' segments,
+// which are never given back, so their later samples to others stall (docs/protocol.md, "Crash
+// survival"). So `default` becomes `udp` there and `shm` is refused (std::invalid_argument).
+std::string swarm_transport(const DdsConfig& dds, bool restart_on_failure);
+
 // `skyweave swarm` on `app`: the run options (common_options.h), --policy and the options of
 // the processes.
 void add_swarm(CLI::App& app, Commands& commands);

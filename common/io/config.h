@@ -39,11 +39,7 @@ struct LatencyConfig {
 struct DdsConfig {
   int domain = 0;
   std::string transport = "default";  // default | shm | udp
-  // auto: Fast DDS's data sharing where the transport is `default` and the XML profile allows it;
-  // off: never. A swarm that restarts its children sets it off (docs/protocol.md, "Crash
-  // survival").
-  std::string data_sharing = "auto";
-  std::string discovery_server;  // HOST:PORT, empty = simple discovery
+  std::string discovery_server;       // HOST:PORT, empty = simple discovery
   // simple: every participant announces itself by multicast and finds every other (any hosts);
   // hubs: one host, no multicast; each process announces itself only to the participants it
   // exchanges samples with, on fixed ports (common/transport/topology.h discovery_peers);

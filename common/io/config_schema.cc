@@ -295,9 +295,6 @@ std::vector<SchemaEntry> build_schema() {
       choice("dds.transport", SKYWEAVE_FIELD(dds.transport), "default",
              names({"default", "shm", "udp"}),
              "Fast DDS transport; default: the XML profile's (else shared memory + UDP)"),
-      choice("dds.data_sharing", SKYWEAVE_FIELD(dds.data_sharing), "auto", names({"auto", "off"}),
-             "auto: Fast DDS's data sharing with dds.transport default (as the XML profile "
-             "says); off: never. skyweave swarm --restart on-failure sets it off"),
       choice("dds.discovery", SKYWEAVE_FIELD(dds.discovery), "auto",
              names({"auto", "simple", "hubs"}),
              "simple: multicast (or the XML profile's), any hosts; hubs: one host, each process "

@@ -33,12 +33,15 @@ void expect_same_csvs(const fs::path& a, const fs::path& b) {
   }
 }
 
+// `--restart never` runs the transport named; `on-failure` (what `swarm` does by default) runs
+// `default` over UDP (swarm_transport).
 struct Case {
   int uavs;
   const char* transport;
   const char* discovery = "auto";
+  const char* restart = "never";
   friend void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.uavs << " UAVs, " << c.transport << ", " << c.discovery;
+    *os << c.uavs << " UAVs, " << c.transport << ", " << c.discovery << ", restart " << c.restart;
   }
 };
 
@@ -46,15 +49,21 @@ class SwarmEqualsSim : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   const Case c = GetParam();
-  const fs::path dir =
-      scratch("swarm-" + std::to_string(c.uavs) + "-" + c.transport + "-" + c.discovery);
+  const fs::path dir = scratch("swarm-" + std::to_string(c.uavs) + "-" + c.transport + "-" +
+                               c.discovery + "-" + c.restart);
   const std::string args = common_args(c.uavs, std::string("--set dds.transport=") + c.transport +
                                                    " --set dds.discovery=" + c.discovery);
   const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  const auto swarm = run_skyweave("swarm " + args + " --out " + (dir / "swarm").string());
+  const auto swarm = run_skyweave("swarm " + args + " --restart " + c.restart + " --out " +
+                                  (dir / "swarm").string());
   ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
   expect_same_csvs(dir / "sim", dir / "swarm");
+  // The transport the processes ran on, as the run's config.yaml gives it to them.
+  const std::string ran_on = std::string(c.restart) == "never" ? c.transport : "udp";
+  EXPECT_NE(read_file(dir / "swarm" / "config.yaml").find("  transport: " + ran_on + "\n"),
+            std::string::npos)
+      << ran_on;
   const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
   EXPECT_EQ(summary["mode"], "swarm");
   EXPECT_GT(summary["topics"]["skyweave/action"]["messages"].get<long>(), 0);
@@ -79,12 +88,26 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
 INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,
                          ::testing::Values(Case{1, "default"}, Case{3, "default"},
                                            Case{8, "default"}, Case{3, "udp"}, Case{3, "shm"},
-                                           Case{8, "default", "simple"}),
+                                           Case{8, "default", "simple"},
+                                           Case{3, "default", "auto", "on-failure"}),
                          [](const auto& info) {
                            const std::string d = info.param.discovery;
+                           const std::string r = info.param.restart;
                            return "N" + std::to_string(info.param.uavs) + "_" +
-                                  info.param.transport + (d == "auto" ? "" : "_" + d);
+                                  info.param.transport + (d == "auto" ? "" : "_" + d) +
+                                  (r == "never" ? "" : "_restart");
                          });
+
+TEST(Swarm, RestartOnFailureRefusesTheSharedMemoryTransportBeforeAnythingStarts) {
+  const fs::path dir = scratch("swarm-restart-shm");
+  const auto swarm = run_skyweave("swarm " + common_args(1, "--set dds.transport=shm") + " --out " +
+                                  (dir / "run").string());
+  EXPECT_EQ(swarm.exit_code, 2) << swarm.output;
+  EXPECT_NE(swarm.output.find("dds.transport shm does not go with --restart on-failure"),
+            std::string::npos)
+      << swarm.output;
+  EXPECT_FALSE(fs::exists(dir / "run" / "config.yaml"));
+}
 
 TEST(Swarm, RealtimeWithReportLatencyMeasuresReportAge) {
   const fs::path dir = scratch("swarm-realtime");

@@ -143,14 +143,14 @@ TEST(XmlProfile, UdpOnlyProfileCreatesNoSharedMemory) {
   const fs::path dir = scratch("xml-udp-only");
   // The baseline shows the watch sees what it looks for: Fast DDS's builtin transports give each
   // of the four participants a segment of its own.
-  const WatchedRun baseline =
-      watch_swarm(short_run("--out " + (dir / "default").string()), unique_run("xml-default"));
+  const WatchedRun baseline = watch_swarm(
+      short_run("--restart never --out " + (dir / "default").string()), unique_run("xml-default"));
   ASSERT_EQ(baseline.result.exit_code, 0) << baseline.result.output;
   EXPECT_GE(participant_segments(baseline.shm).size(), 4u) << listed(baseline.shm);
 
-  const WatchedRun udp = watch_swarm(
-      short_run("--dds-profile " + kProfiles + "udp_only.xml --out " + (dir / "udp").string()),
-      unique_run("xml-udp"));
+  const WatchedRun udp = watch_swarm(short_run("--restart never --dds-profile " + kProfiles +
+                                               "udp_only.xml --out " + (dir / "udp").string()),
+                                     unique_run("xml-udp"));
   ASSERT_EQ(udp.result.exit_code, 0) << udp.result.output;
   EXPECT_GT(udp.polls, 10);  // the run was watched while it ran, not only after
   EXPECT_TRUE(udp.shm.empty()) << listed(udp.shm);
@@ -159,8 +159,8 @@ TEST(XmlProfile, UdpOnlyProfileCreatesNoSharedMemory) {
 TEST(XmlProfile, UdpOnlyProfileFromTheEnvironmentCreatesNoSharedMemory) {
   const fs::path dir = scratch("xml-udp-env");
   const ScopedEnvironment profile("FASTRTPS_DEFAULT_PROFILES_FILE", kProfiles + "udp_only.xml");
-  const WatchedRun udp =
-      watch_swarm(short_run("--out " + (dir / "udp").string()), unique_run("xml-udp-env"));
+  const WatchedRun udp = watch_swarm(short_run("--restart never --out " + (dir / "udp").string()),
+                                     unique_run("xml-udp-env"));
   ASSERT_EQ(udp.result.exit_code, 0) << udp.result.output;
   EXPECT_GT(udp.polls, 10);
   EXPECT_TRUE(udp.shm.empty()) << listed(udp.shm);
@@ -173,7 +173,7 @@ TEST(XmlProfile, UdpOnlySwarmEqualsSim) {
                            "--set episode.slots=20 --set clock.stall_s=20";
   const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  const auto swarm = run_skyweave("swarm " + args + " --dds-profile " + kProfiles +
+  const auto swarm = run_skyweave("swarm " + args + " --restart never --dds-profile " + kProfiles +
                                   "udp_only.xml --out " + (dir / "swarm").string());
   ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
   for (const char* f : {"episodes.csv", "slots.csv"}) {
@@ -193,9 +193,10 @@ TEST(XmlProfile, LargeMessagesProfileEnlargesTheSegmentsAndTrainsLikeSim) {
                            "--set episode.slots=20 --set clock.stall_s=20";
   const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  const WatchedRun swarm = watch_swarm(
-      args + " --dds-profile " + kProfiles + "large_messages.xml --out " + (dir / "swarm").string(),
-      unique_run("xml-large"));
+  // --restart never: a restartable swarm runs over UDP alone, whatever the profile's transports.
+  const WatchedRun swarm = watch_swarm(args + " --restart never --dds-profile " + kProfiles +
+                                           "large_messages.xml --out " + (dir / "swarm").string(),
+                                       unique_run("xml-large"));
   ASSERT_EQ(swarm.result.exit_code, 0) << swarm.result.output;
   // The profile's 4 MiB segment (4194304 B and Fast DDS's bookkeeping) in each of the five
   // participants, where Fast DDS's default is 549408 B.

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -136,6 +138,28 @@ TEST(ParticipantQos, TheRunsDiscoveryServerReplacesTheProfiles) {
   std::ostringstream prefix;
   prefix << only.guidPrefix;
   EXPECT_EQ(prefix.str(), "44.53.00.5f.45.50.52.4f.53.49.4d.41");  // server id 0's
+}
+
+// Data sharing is left to the profile (Fast DDS's default: automatic) only with transport
+// `default`; `shm` and `udp` turn it off on both ends, so samples cross the transport asked for.
+TEST(EndpointQos, DataSharingIsOffUnlessTransportDefault) {
+  struct Case {
+    std::string transport;
+    bool left_to_profile;
+  };
+  for (const Case& c : {Case{"default", true}, Case{"udp", false}, Case{"shm", false}}) {
+    DdsConfig dds;
+    dds.transport = c.transport;
+    fdds::DataWriterQos writer;
+    fdds::DataReaderQos reader;
+    const fdds::DataSharingKind before = writer.data_sharing().kind();
+    ASSERT_NE(before, fdds::OFF);  // Fast DDS's default, so that "left alone" can be seen
+    dds::apply_writer_qos(writer, Topic::kPolicy, dds);
+    dds::apply_reader_qos(reader, Topic::kPolicy, dds);
+    const fdds::DataSharingKind expected = c.left_to_profile ? before : fdds::OFF;
+    EXPECT_EQ(writer.data_sharing().kind(), expected) << c.transport;
+    EXPECT_EQ(reader.data_sharing().kind(), expected) << c.transport;
+  }
 }
 
 }  // namespace

@@ -125,11 +125,7 @@ bool data_sharing_allowed(const DdsConfig& dds) {
   // Data sharing is Fast DDS's own same-host path; with an explicit transport it would bypass
   // the transport that was asked for (and measured). With `default` the XML profile's
   // data_writer/data_reader profiles decide (Fast DDS's own default: automatic).
-  // `dds.data_sharing: off` is for processes whose peers may be killed and started again: with
-  // data sharing, the BS's policy writes to the partition of a UAV killed and started again
-  // blocked for good after about eight sync points (the dead reader's share of the writer's
-  // shared history is never given back); over a transport none did (docs/protocol.md).
-  return dds.transport == "default" && dds.data_sharing != "off";
+  return dds.transport == "default";
 }
 
 }  // namespace

@@ -3,16 +3,19 @@
 //
 // Per topic (all RELIABLE; heartbeat 100 ms and no nack response delay, because Fast DDS's 3 s
 // default heartbeat would stall a lockstep slot for 3 s after one lost packet):
-//   slot                          VOLATILE        KEEP_LAST 16
-//   observation/proposal/action/  VOLATILE        KEEP_LAST 64 per instance (keyed by uav)
+//   slot                          TRANSIENT_LOCAL KEEP_LAST 16
+//   observation/proposal/action/  TRANSIENT_LOCAL KEEP_LAST 64 per instance (keyed by uav)
 //   status
-//   experience                    VOLATILE        KEEP_ALL (keyed; the BS must get every slot)
+//   experience                    TRANSIENT_LOCAL KEEP_LAST 1024 per instance (keyed; the BS
+//                                                 takes every slot's sample on arrival)
 //   formation                     TRANSIENT_LOCAL KEEP_LAST 64 (a late subscriber sees Phi(t))
 //   policy                        TRANSIENT_LOCAL KEEP_LAST 8 per instance (weights are large;
 //                                                 8 versions in flight is far beyond lockstep's 1)
 //   metrics                       VOLATILE        KEEP_ALL (reliable, not best effort: a lost
 //                                                 sample would lose CSV rows)
 //   ready                         TRANSIENT_LOCAL KEEP_LAST 1 per instance (keyed by source)
+// Transient local wherever a role reads: a role process started again after a crash gets the
+// last samples of every writer (docs/protocol.md "Crash survival").
 // Up to 4096 instances (Fast DDS's default of 10 would cap the swarm at 10 UAVs); writers keep
 // PREALLOCATED_WITH_REALLOC with few preallocated samples so that large bounded types (Experience:
 // 2 x 8192 floats) do not cost 100 x their maximum size up front.
