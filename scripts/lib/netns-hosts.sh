@@ -158,6 +158,9 @@ counter() {  # counter HOST COMMENT [TABLE]: packets of the host's rules with th
 start() {  # start NAME HOST PROGRAM ARGS...: in the host's namespace, log in $tmp/logs/NAME.log
   local name=$1 host=$2
   shift 2
+  # Emptied here, not only by the redirection in the background: a process started again under the
+  # same name (the server) must not be judged by its predecessor's log.
+  : >"$tmp/logs/$name.log"
   ip netns exec "$prefix-$host" "$@" >"$tmp/logs/$name.log" 2>&1 &
   pids[$name]=$!
 }
