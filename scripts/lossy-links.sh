@@ -209,7 +209,7 @@ for p in "${rates[@]}"; do
   if [[ $s == - ]]; then
     rate=- slowdown=- s=-
   else
-    rate=$(awk -v n="${rate_slots[$p]}" -v s="$s" 'BEGIN { printf "%.0f", n / s }')
+    rate=$(awk -v n="${rate_slots[$p]}" -v s="$s" 'BEGIN { printf "%.1f", n / s }')
     slowdown=$([[ $base == - ]] && echo - ||
                awk -v s="$s" -v b="$base" 'BEGIN { printf "%.2fx", s / b }')
     s=$(awk -v s="$s" 'BEGIN { printf "%.2f", s }')

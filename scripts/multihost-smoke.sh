@@ -15,7 +15,8 @@
 # own network namespace: every link is made inside a namespace (`ip -n`). Everything it starts or
 # creates is removed on any exit: processes (by PID), namespaces with their nft tables, the
 # temporary folder, and any Fast DDS shared-memory file its processes mapped (none, see below).
-# What a run killed outright (SIGKILL, no trap) left is removed by the next run at its start.
+# What a run killed outright (SIGKILL, no trap) left is removed by the next run at its start. The
+# hosts, the server and the cleanup are scripts/lib/netns-hosts.sh, shared with lossy-links.sh.
 #
 # dds.transport is udp, so that the namespaces are separate hosts to Fast DDS too. /dev/shm is
 # shared by every namespace of the machine: with Fast DDS's default transports (shared memory +
