@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# Crash survival, the whole matrix: for each role (env, bs, uav 1) and three slots drawn at
-# random, a lockstep BO-MADDPG swarm whose process of that role is killed with SIGKILL once its
-# journal reaches the slot. The launcher starts it again (swarm --restart on-failure, the
-# default); every run must end with episodes.csv, slots.csv, eval.csv, decisions.csv and the final
-# checkpoint byte-identical to `skyweave sim` of the same configuration, with one restart in its
-# summary.json, and leave no process and no /dev/shm file behind. One line per run, then a verdict.
+# Crash survival, the whole matrix: for each role (env, bs, uav 1), three lockstep BO-MADDPG
+# swarms whose process of that role is killed with SIGKILL at a random moment of its stepping.
+# The launcher starts it again (swarm --restart on-failure, the default); every run must end with
+# episodes.csv, slots.csv, eval.csv, decisions.csv and the final checkpoint byte-identical to
+# `skyweave sim` of the same configuration, with one restart in its summary.json (which says at
+# which episode and slot the role died), and leave no process and no new /dev/shm file behind.
+# One line per run, then a verdict.
 #
 #   scripts/crash-matrix.sh [BIN_DIR] [SEED]   (default build/release/bin, seed 1)
 #
-# SEED draws the slots (bash's RANDOM), so a matrix can be run again exactly. Exit status 0 when
-# every run held, 1 otherwise. About 10 s per run with a release build on 2 cores.
+# The moments: an uninterrupted swarm first gives the start-up and stepping times; each kill
+# comes at start-up + U(0.05, 0.8) x stepping, U drawn from SEED (bash's RANDOM). Slots follow from
+# the moment and the machine's speed, so the same SEED gives other slots on another machine; the
+# slot each role died at is in the table. Another Fast DDS program running meanwhile shows up as
+# files left in /dev/shm. Exit status 0 when every run held, 1 otherwise. About 15 s per run with
+# a release build on 2 cores; KEEP=1 keeps the work folder.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,8 +24,7 @@ work=$(mktemp -d /tmp/skyweave-crash-matrix.XXXXXX)
 trap '[[ -n ${KEEP:-} ]] || rm -rf "$work"' EXIT
 say() { echo "crash-matrix: $*" >&2; }
 
-# The paper's networks; episodes long enough that a journal polled every ~0.1 s is caught
-# near its target slot.
+# The paper's networks; episodes long enough for a kill to land anywhere in an episode.
 episodes=6
 slots=100
 args=(--config "$root/configs/paper.yaml" --uavs 3 --seed 7 --algo bo_maddpg
@@ -30,34 +34,29 @@ results=(episodes.csv slots.csv eval.csv decisions.csv checkpoints/checkpoint.bi
 
 "$bin/skyweave" sim "${args[@]}" --out "$work/sim" >"$work/sim.log" 2>&1 ||
   { cat "$work/sim.log"; exit 1; }
-# Wire episodes: training episodes and the evaluations between them.
-wire_episodes=$((episodes + episodes / 2))
+"$bin/skyweave" swarm "${args[@]}" --run-id "crash-matrix-$$-reference" --out "$work/reference" \
+  >"$work/reference.log" 2>&1 || { cat "$work/reference.log"; exit 1; }
+read -r startup stepping < <(python3 -c '
+import json, sys
+s = json.load(open(sys.argv[1]))
+print(s["wall_s"] - s["stepping_s"], s["stepping_s"])' "$work/reference/summary.json")
+say "uninterrupted swarm: start-up $(printf %.1f "$startup") s, stepping $(printf %.1f "$stepping") s"
 
 failed=0
-printf '%-6s %-14s %-16s %-9s %-10s %s\n' role target killed_at restarts identical wall_s
+printf '%-6s %-8s %-12s %-9s %-10s %s\n' role kill_s killed_at restarts identical wall_s
 for role in env bs "uav 1"; do
   file=${role// /-}
   for k in 1 2 3; do
-    target_episode=$((RANDOM % wire_episodes))
-    target_slot=$((1 + RANDOM % (slots - 1)))
+    kill_s=$(python3 -c "import sys; a, st, su = map(float, sys.argv[1:]); print(f'{su + (0.05 + 0.75 * a / 32767) * st:.2f}')" \
+      "$RANDOM" "$stepping" "$startup")
     run="$work/$file-$k"
     run_id="crash-matrix-$$-$file-$k"
     shm_before=$(ls /dev/shm | sort)
     start=$(date +%s.%N)
     "$bin/skyweave" swarm "${args[@]}" --run-id "$run_id" --out "$run" >"$run.log" 2>&1 &
     launcher=$!
-    journal="$run/journal/$file.journal"
-    # Until the journal's last message is at or past the target (or the run is over).
-    while kill -0 $launcher 2>/dev/null; do
-      if [[ -f $journal ]] && at=$("$bin/skyweave" journal "$journal" 2>/dev/null); then
-        read -r e s < <(python3 -c 'import json,sys; j=json.loads(sys.argv[1]); print(j["episode"] if j["episode"] is not None else -1, j["slot"] if j["slot"] is not None else -1)' "$at")
-        if ((e > target_episode || (e == target_episode && s >= target_slot))); then
-          pkill -KILL -f -- "--journal $journal" || say "nothing to kill at e$e/s$s"
-          break
-        fi
-      fi
-      sleep 0.02
-    done
+    sleep "$kill_s"
+    pkill -KILL -f -- "--journal $run/journal/$file.journal" || say "$file-$k: over before ${kill_s} s"
     status=0
     wait $launcher || status=$?
     wall=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$start" "$(date +%s.%N)")
@@ -75,8 +74,8 @@ print(at, len(r))' "$run/summary.json" 2>/dev/null || echo "- 0")
     left=$(comm -13 <(echo "$shm_before") <(ls /dev/shm | sort) | wc -l)
     procs=$(pgrep -f -- "--run-id $run_id" | wc -l || true)
     ((left == 0 && procs == 0)) || identical="$identical(left: $left shm, $procs proc)"
-    printf '%-6s %-14s %-16s %-9s %-10s %s\n' "$file" "e$target_episode/s$target_slot" \
-      "$killed_at" "$restarts" "$identical" "$wall"
+    printf '%-6s %-8s %-12s %-9s %-10s %s\n' "$file" "$kill_s" "$killed_at" "$restarts" \
+      "$identical" "$wall"
     [[ $identical == yes && $restarts == 1 ]] || failed=1
   done
 done
