@@ -3,12 +3,13 @@
 # (a bridge in a namespace of its own, multicast dropped by nft, discovery through
 # fast-discovery-server, dds.transport udp), each host dropping at random LOSS % of the UDP packets
 # that reach it from the others, and the same lockstep 3-UAV BO-MADDPG run at each rate. Fast DDS's
-# reliable topics must recover every lost sample (heartbeat 100 ms, no NACK response delay:
-# apply_reliability_timing in common/transport/dds/qos.cc), so the CSVs and checkpoint must stay
+# reliable topics must recover every lost sample (heartbeat dds.heartbeat_ms, 100 ms by default, no
+# NACK response delay: apply_reliability_timing in common/transport/dds/qos.cc), so the CSVs and checkpoint must stay
 # those of `skyweave sim` byte for byte at every rate; what the loss costs is time.
 #
 #   scripts/lossy-links.sh BIN_DIR [LOSS_PERCENT...]    (integers 0-100, default: 5 20)
 #   STALL_S=60 scripts/lossy-links.sh ...                (clock.stall_s of the roles, default 30)
+#   HEARTBEAT_MS=10 scripts/lossy-links.sh ...           (dds.heartbeat_ms of the roles, default 100)
 #
 #   host a  10.77.0.1  skyweave-env, skyweave collect
 #   host b  10.77.0.2  skyweave-bs, fast-discovery-server -i 0 (port 11811)
@@ -140,7 +141,8 @@ for p in "${rates[@]}"; do
   say "loss $p %: swarm over 4 hosts, discovery server $server"
   run_t0=$SECONDS
   args=(--config "$tmp/run.yaml" --run-id "lossy-$p" --episodes "$episodes"
-        --set dds.discovery_server="$server" ${STALL_S:+--set clock.stall_s="$STALL_S"})
+        --set dds.discovery_server="$server" ${STALL_S:+--set clock.stall_s="$STALL_S"}
+        ${HEARTBEAT_MS:+--set dds.heartbeat_ms="$HEARTBEAT_MS"})
   start "collect-$p" a "$bin/skyweave" collect "${args[@]}" --out "$out/swarm"
   start "env-$p" a "$bin/skyweave-env" "${args[@]}"
   start "bs-$p" b "$bin/skyweave-bs" "${args[@]}" --checkpoint-dir "$out/checkpoints"

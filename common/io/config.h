@@ -39,7 +39,11 @@ struct LatencyConfig {
 struct DdsConfig {
   int domain = 0;
   std::string transport = "default";  // default | shm | udp
-  std::string discovery_server;       // HOST:PORT, empty = simple discovery
+  // Reliability timing: how often a writer announces what it sent (a reader then asks again for
+  // what it lost), and how long a writer waits before it answers such a request.
+  double heartbeat_ms = 100.0;
+  double nack_delay_ms = 0.0;
+  std::string discovery_server;  // HOST:PORT, empty = simple discovery
   // simple: every participant announces itself by multicast and finds every other (any hosts);
   // hubs: one host, no multicast; each process announces itself only to the participants it
   // exchanges samples with, on fixed ports (common/transport/topology.h discovery_peers);

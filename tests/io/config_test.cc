@@ -572,6 +572,8 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "latency.jitter_ms",
                                          "dds.domain",
                                          "dds.transport",
+                                         "dds.heartbeat_ms",
+                                         "dds.nack_delay_ms",
                                          "dds.discovery",
                                          "dds.discovery_server",
                                          "dds.extra_readers",

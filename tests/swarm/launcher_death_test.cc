@@ -85,8 +85,13 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   }
 }
 
-TEST(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
-  const fs::path dir = scratch("launcher-death");
+// never: Fast DDS's default transports, whose shared memory the children must remove as they end;
+// on-failure (the default): the children journal and run over UDP, mapping no shared memory.
+class LauncherDeath : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
+  const std::string restart = GetParam();
+  const fs::path dir = scratch("launcher-death-" + restart);
   const std::string args = training_args();
   const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
@@ -98,8 +103,8 @@ TEST(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
   const fs::path run = dir / "killed", pid_file = dir / "pid";
   std::thread launcher([&] {
     const std::string cmd = "sh -c 'echo $$ > " + pid_file.string() + "; exec " +
-                            std::string(SKYWEAVE_BINARY) + " swarm " + args + " --run-id " +
-                            run_id + " --out " + run.string() + "' > " +
+                            std::string(SKYWEAVE_BINARY) + " swarm " + args + " --restart " +
+                            restart + " --run-id " + run_id + " --out " + run.string() + "' > " +
                             (dir / "killed.log").string() + " 2>&1";
     (void)std::system(cmd.c_str());
   });
@@ -124,7 +129,12 @@ TEST(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
   launcher.join();
   ASSERT_GE(rows(), 2) << read_file(dir / "killed.log");
   ASSERT_EQ(children.size(), 5u) << "env, bs and 3 UAVs";
-  ASSERT_FALSE(run_files.empty());
+  // The watch sees what it looks for: each of the 6 participants has a segment of its own.
+  if (restart == "never") ASSERT_GE(run_files.size(), 6u);
+  if (restart == "on-failure") {
+    ASSERT_TRUE(run_files.empty()) << *run_files.begin();
+    ASSERT_TRUE(fs::exists(run / "journal" / "env.journal"));
+  }
   ASSERT_FALSE(fs::exists(run / "summary.json")) << "the run ended before the kill";
 
   // Until every child is reaped and every file the run used is gone, at most 5 s.
@@ -177,6 +187,12 @@ TEST(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
   EXPECT_EQ(again.exit_code, 2) << again.output;
   EXPECT_NE(again.output.find(run.string() + " is complete"), std::string::npos) << again.output;
 }
+
+INSTANTIATE_TEST_SUITE_P(Restart, LauncherDeath, ::testing::Values("never", "on-failure"),
+                         [](const auto& info) {
+                           return info.param == "never" ? std::string("Never")
+                                                        : std::string("OnFailure");
+                         });
 
 }  // namespace
 }  // namespace skyweave

@@ -162,5 +162,20 @@ TEST(EndpointQos, DataSharingIsOffUnlessTransportDefault) {
   }
 }
 
+// dds.heartbeat_ms and dds.nack_delay_ms become the writers' reliability timing, whole seconds
+// and nanoseconds apart.
+TEST(EndpointQos, HeartbeatAndNackDelayComeFromTheConfig) {
+  DdsConfig dds;
+  dds.heartbeat_ms = 1500.25;
+  dds.nack_delay_ms = 2;
+  fdds::DataWriterQos writer;
+  dds::apply_writer_qos(writer, Topic::kAction, dds);
+  const auto& times = writer.reliable_writer_qos().times;
+  EXPECT_EQ(times.heartbeatPeriod.seconds, 1);
+  EXPECT_EQ(times.heartbeatPeriod.nanosec, 500'250'000u);
+  EXPECT_EQ(times.nackResponseDelay.seconds, 0);
+  EXPECT_EQ(times.nackResponseDelay.nanosec, 2'000'000u);
+}
+
 }  // namespace
 }  // namespace skyweave

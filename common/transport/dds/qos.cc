@@ -5,6 +5,8 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <cmath>
+#include <cstdint>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -115,10 +117,18 @@ rtps::Locator_t server_locator(const std::string& host_port) {
   return locator;
 }
 
-void apply_reliability_timing(fdds::DataWriterQos& qos) {
+eprosima::fastrtps::Duration_t duration_of_ms(double ms) {
+  const auto ns = static_cast<std::int64_t>(std::llround(ms * 1e6));
+  return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                        static_cast<std::uint32_t>(ns % 1'000'000'000));
+}
+
+// Fast DDS's defaults (heartbeat 3 s, NACK response 5 ms) would stall a lockstep slot for 3 s
+// after one lost packet; on lossy links a shorter heartbeat finds a loss sooner.
+void apply_reliability_timing(fdds::DataWriterQos& qos, const DdsConfig& dds) {
   auto& times = qos.reliable_writer_qos().times;
-  times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
-  times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+  times.heartbeatPeriod = duration_of_ms(dds.heartbeat_ms);
+  times.nackResponseDelay = duration_of_ms(dds.nack_delay_ms);
 }
 
 bool data_sharing_allowed(const DdsConfig& dds) {
@@ -199,7 +209,7 @@ void apply_writer_qos(fdds::DataWriterQos& qos, Topic kind, const DdsConfig& dds
   apply_history(qos.history(), q);
   apply_limits(qos.resource_limits(), q);
   qos.endpoint().history_memory_policy = rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  apply_reliability_timing(qos);
+  apply_reliability_timing(qos, dds);
   if (!data_sharing_allowed(dds)) qos.data_sharing().off();
 }
 
