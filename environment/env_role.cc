@@ -21,6 +21,7 @@ EnvRole::EnvRole(const Config& config, std::string run_id, int episodes, int fir
       env_(config.scenario),
       actions_(config.scenario.uavs.count),
       missed_(config.scenario.uavs.count, false),
+      lost_(config.clock, config.scenario.uavs.count),
       rows_per_sample_(static_cast<std::size_t>(
           config.scenario.uavs.count * std::clamp(1024 / config.scenario.uavs.count, 1, 64))) {}
 
@@ -162,7 +163,11 @@ void EnvRole::step(Port& out) {
       sources[i] = actions_[i]->source();
     }
   }
+  // Before the step, which the model takes as it is: a lost UAV hovers, senses and sends
+  // nothing, and what it holds stays aboard.
+  env_.mark_lost(lost_.on_slot(missed_));
   env_.step(actions);
+  lost_.count_stranded(env_.state());
   record_slot(env_.state(), changed, stats_);
 
   add_slot_rows(id, sources);
@@ -232,6 +237,8 @@ void EnvRole::end_run(Port& out) {
   add_counter(final, "slots_stepped", slot_latency_us_.size());  // evaluation slots included
   // Time from the first slot to the last, without discovery: what slots/s benchmarks divide by.
   add_counter(final, "stepping_us", static_cast<std::uint64_t>((out.now() - run_start_ns_) / 1000));
+  add_counter(final, "lost_uav_slots", lost_.lost_uav_slots());
+  add_counter(final, "stranded_bits_max", static_cast<std::uint64_t>(lost_.stranded_bits_max()));
   add_traffic(final, out.traffic());
   out.publish(final);
   msg::SlotStart end;

@@ -3,7 +3,8 @@
 // steps the model and publishes the slot's rows on the metrics topic. lockstep: steps when every
 // action and the formation of the slot are in; realtime: steps at the slot deadline
 // (`clock.slot_ms`) with what arrived (a missing action = hover, which the UAV's next observation
-// reports as missed; a missing formation = the last one).
+// reports as missed; a missing formation = the last one; a UAV silent for `clock.lost_ms` is lost,
+// lost_uavs.h).
 #pragma once
 
 #include <optional>
@@ -18,6 +19,7 @@
 #include "common/protocol/validate.h"
 #include "common/transport/port.h"
 #include "environment/environment.h"
+#include "environment/lost_uavs.h"
 
 namespace skyweave {
 
@@ -75,6 +77,7 @@ class EnvRole final : public Role {
   EpisodeStats stats_;
   std::vector<std::optional<msg::UavAction>> actions_;  // this slot's, index i-1
   std::vector<bool> missed_;  // whether the last step lacked UAV i's action (Observation.missed)
+  LostUavs lost_;
   std::optional<msg::FormationUpdate> formation_;  // this slot's, as it arrived
   std::optional<Formation> checked_formation_;     // the same, read and checked once
   msg::FormationUpdate last_formation_;            // realtime fallback and scores

@@ -39,6 +39,10 @@ void Environment::apply_formation(const Formation& formation) {
   world_.formation = formation;
 }
 
+void Environment::mark_lost(const std::vector<bool>& lost) {
+  for (std::size_t i = 0; i < world_.uavs.size(); ++i) world_.uavs[i].lost = lost[i];
+}
+
 void Environment::step(const std::vector<Action>& actions) {
   step_slot(scenario_, radio_, actions, world_);
 }

@@ -26,6 +26,9 @@ class Environment {
   // eq. (1) or has a relay cycle (it comes from another process, so it is checked here).
   void apply_formation(const Formation& formation);
 
+  // Who is lost for the coming slot (index i-1; realtime only, environment/lost_uavs.h).
+  void mark_lost(const std::vector<bool>& lost);
+
   void step(const std::vector<Action>& actions);
   bool episode_over() const;
 

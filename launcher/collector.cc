@@ -195,6 +195,9 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
       if (name == "maddpg_updates") summary.maddpg_updates += value;
       if (name == "transitions_skipped") summary.transitions_skipped += value;
+      if (name == "lost_uav_slots") summary.lost_uav_slots += value;
+      if (name == "stranded_bits_max")
+        summary.stranded_bits_max = std::max(summary.stranded_bits_max, value);
       if (name == "stepping_cpu_us") cpu_us += static_cast<double>(value);
       if (name == "slots_stepped") stepped += static_cast<double>(value);
       if (name == "stepping_us" && options_.mode == "swarm") summary.stepping_s = value / 1e6;

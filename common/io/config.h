@@ -26,6 +26,8 @@ struct ClockConfig {
   ClockMode mode = ClockMode::kLockstep;
   double slot_ms = 100.0;  // realtime slot length
   double stall_s = 30.0;   // lockstep watchdog
+  // realtime: a UAV whose actions stopped this long is lost (docs/protocol.md "Clocks").
+  double lost_ms = 1000.0;
 };
 
 struct LatencyConfig {

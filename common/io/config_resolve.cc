@@ -175,11 +175,24 @@ void check_discovery(const ConfigDraft& d) {
   }
 }
 
+// A UAV is lost after ceil(lost_ms / slot_ms) missed slots: below one slot the rule would mark a
+// UAV lost for the very first action it misses, whatever lost_ms says.
+void check_lost(const ConfigDraft& d) {
+  const ClockConfig& clock = d.config.clock;
+  if (clock.mode != ClockMode::kRealtime || clock.lost_ms >= clock.slot_ms) return;
+  const Origin& origin = d.origins.at("clock.lost_ms");
+  config_fail(origin, "clock.lost_ms",
+              std::string(origin.is_default ? "the default " : "") + format_number(clock.lost_ms) +
+                  " is less than clock.slot_ms in realtime mode",
+              ">= " + format_number(clock.slot_ms));
+}
+
 }  // namespace
 
 Config resolve_config(ConfigDraft draft) {
   check_area(draft);
   check_discovery(draft);
+  check_lost(draft);
   resolve_learned_formation(draft);
   std::vector<Vec2> start = resolve_uav_start(draft);
   std::vector<GroundUser> gus = resolve_gus(draft);

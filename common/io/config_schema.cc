@@ -284,6 +284,8 @@ std::vector<SchemaEntry> build_schema() {
              "slot length in realtime mode"),
       number("clock.stall_s", SKYWEAVE_FIELD(clock.stall_s), "30", "s", positive,
              "lockstep watchdog: a slot longer than this is a stall"),
+      number("clock.lost_ms", SKYWEAVE_FIELD(clock.lost_ms), "1000", "ms", positive,
+             "realtime: a UAV that missed ceil(lost_ms / slot_ms) slots in a row is lost"),
       number("latency.u2b_ms", SKYWEAVE_FIELD(latency.u2b_ms), "0", "ms", non_negative,
              "added UAV-to-BS message delay"),
       number("latency.u2u_ms", SKYWEAVE_FIELD(latency.u2u_ms), "0", "ms", non_negative,

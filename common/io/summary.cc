@@ -74,6 +74,8 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["formations_on_stale_reports"] = run.formations_on_stale_reports;
   j["maddpg_updates"] = run.maddpg_updates;
   j["transitions_skipped"] = run.transitions_skipped;
+  j["lost_uav_slots"] = run.lost_uav_slots;
+  j["stranded_bits_max"] = run.stranded_bits_max;
   j["policy_lag_slots"] = to_json(run.policy_lag_slots);
   j["planner_us"] = to_json(run.planner_us);
   j["cpu_us_per_slot"] =

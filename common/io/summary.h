@@ -61,6 +61,10 @@ struct RunSummary {
   // CPU time of the role processes (env, bs, uavs; not the launcher) from the start of the run to
   // their final metrics, per slot: what the distribution costs the machine (null in `sim`).
   std::optional<double> cpu_us_per_slot;
+  // Realtime: the UAV-slots the env marked lost (training and evaluation) and the most bits aboard
+  // lost UAVs at any slot's end (docs/protocol.md "Clocks"); 0 in lockstep.
+  std::uint64_t lost_uav_slots = 0;
+  std::uint64_t stranded_bits_max = 0;
   // Every restart of a role process, in order (always empty in `sim`).
   std::vector<Restart> restarts;
   // Set when the run failed: the summary of what it finished, and why it stopped.

@@ -32,7 +32,8 @@ void fly(const Scenario& s, const std::vector<Action>& actions, WorldState& w) {
   for (std::size_t i = 0; i < w.uavs.size(); ++i) {
     UavState& u = w.uavs[i];
     double speed = 0.0;
-    if (u.alive()) u.position = fly_to(s, u.position, actions[i], &speed);
+    // A lost UAV hovers whatever action stands in for its own (the env's is a hover already).
+    if (u.alive() && !u.lost) u.position = fly_to(s, u.position, actions[i], &speed);
     w.last[i].speed_mps = speed;
   }
 }

@@ -1,6 +1,7 @@
 // Stage 1 of the slot (docs/model.md, paper section III-C): velocity form of
 // l(t+1) = l(t) + v_i d_i. Action (a_x, a_y) in [-1, 1]^2 -> v = v_max a, scaled down to norm
-// v_max if longer, flown for t_f and clamped to the area. A UAV with an empty battery stays.
+// v_max if longer, flown for t_f and clamped to the area. A UAV with an empty battery stays; a
+// lost one hovers.
 // Keys `uavs.v_max_mps`, `slot.fly_s`, `area.*`.
 #pragma once
 

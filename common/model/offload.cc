@@ -28,9 +28,10 @@ void offload(const Scenario& s, const RadioConstants& rc,
   std::vector<Vec2> positions(n);
   for (int i = 1; i <= n; ++i) {
     const int j = f.next_hop(i);
-    const bool receiver_up = j == kBaseStation || w.uav(j).alive();
+    // A lost relay's process is gone: it takes nothing in, so its children keep their data.
+    const bool receiver_up = j == kBaseStation || w.uav(j).serving();
     active[i - 1] =
-        w.uav(i).alive() && receiver_up && start_buffers[i - 1] > 0 && f.link(i).channels != 0;
+        w.uav(i).serving() && receiver_up && start_buffers[i - 1] > 0 && f.link(i).channels != 0;
     positions[i - 1] = w.uav(i).position;
   }
   const std::vector<double> rates = link_rates_bps(s, rc, node_positions(s, positions), f, active);

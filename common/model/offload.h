@@ -3,8 +3,9 @@
 // transmitters on the same sub-channel that have data to send. Offloaded bits
 // o_ij = min(t_o rate, D_i(t), free space at j) (a choice, docs/model.md: no bit is dropped in
 // flight; the BS has unbounded space), with the start-of-slot buffer D_i(t) of eq. (7): a relay
-// forwards next slot what it received this slot. Keys `slot.offload_s`, `radio.*`,
-// `uavs.tx_power_dbm`.
+// forwards next slot what it received this slot. A dead or lost UAV neither sends nor receives:
+// its own data and that of the UAVs that relay through it stay aboard. Keys `slot.offload_s`,
+// `radio.*`, `uavs.tx_power_dbm`.
 #pragma once
 
 #include <cstdint>

@@ -52,7 +52,7 @@ void sense(const Scenario& s, const RadioConstants& rc, WorldState& w) {
   const std::size_t n = w.uavs.size();
   std::vector<Pick> picks(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (w.uavs[i].alive()) picks[i] = strongest_gu(s, rc, w, w.uavs[i].position);
+    if (w.uavs[i].serving()) picks[i] = strongest_gu(s, rc, w, w.uavs[i].position);
   }
   for (std::size_t i = 0; i < n; ++i) {
     UavSlotOutcome& out = w.last[i];

@@ -1,5 +1,5 @@
-// Stage 2 of the slot (docs/model.md, paper section III-D, eq. 4, 5, 8): every live UAV serves
-// the one GU in its coverage with the strongest signal and data left; it collects
+// Stage 2 of the slot (docs/model.md, paper section III-D, eq. 4, 5, 8): every live UAV that is not
+// lost serves the one GU in its coverage with the strongest signal and data left; it collects
 // s_{i,m} = min(t_s u, W_m, D_max - D_i) whole bits. A GU serves at most one UAV per slot: when two
 // UAVs pick the same GU the higher rate wins (ties: lower UAV id) and the other senses nothing
 // (a choice, docs/model.md). Keys `coverage.*`, `slot.sense_s`, `uavs.buffer_bits`.

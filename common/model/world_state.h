@@ -21,7 +21,13 @@ struct UavState {
   Vec2 position;
   std::int64_t buffer_bits = 0;  // D_i
   double battery_j = 0.0;        // E_i
+  // Set by the env before the step (realtime clock, docs/protocol.md "Clocks"): the UAV's process
+  // stopped answering. A lost UAV hovers, senses, sends and receives nothing; its buffer stays
+  // aboard (stranded) until it answers again. Never set in lockstep.
+  bool lost = false;
   bool alive() const { return battery_j > 0.0; }
+  // Takes part in sensing and offloading: alive and answering.
+  bool serving() const { return alive() && !lost; }
 };
 
 // What happened to one UAV in the slot just stepped; read by rewards, reports and outputs.

@@ -1,6 +1,7 @@
 // The env role (environment/env_role.h) in lockstep over the in-process bus, driven by a stand-in
 // for the UAVs and the BS: it steps a slot only when every UAV's action and the BS's formation of
 // that slot are in, applies the actions it accepted, and rejects by reason what it must not apply.
+// In realtime (virtual clock), a UAV whose actions stop is lost after clock.lost_ms.
 #include "environment/env_role.h"
 
 #include <gtest/gtest.h>
@@ -82,13 +83,15 @@ class Driver final : public Role {
       observations.push_back(*o);
     } else if (const auto* r = std::get_if<msg::Metrics>(&m)) {
       for (const msg::SlotRow& row : r->rows()) rows.push_back(row);
+      for (const msg::Counter& c : r->counters()) counters[c.name().to_string()] = c.value();
     }
   }
   bool finished() const override { return finished_; }
 
   std::vector<SlotId> slots;  // the slot starts, in order
   std::vector<msg::Observation> observations;
-  std::vector<msg::SlotRow> rows;  // slots.csv's rows
+  std::vector<msg::SlotRow> rows;                 // slots.csv's rows
+  std::map<std::string, std::uint64_t> counters;  // the env's FINAL counters
 
  private:
   int uavs_;
@@ -225,6 +228,79 @@ TEST(EnvRole, RejectsStaleDuplicateAndInvalidActionsByReason) {
                                                       {"unknown_uav", 1},  {"wrong_run", 1}};
   EXPECT_EQ(run(env, driver), expected);
   EXPECT_EQ(driver.slots.size(), 3u);  // none of them held a slot up
+}
+
+// Realtime, slots of 100 ms, clock.lost_ms 300: lost after ceil(300 / 100) = 3 missed slots in a
+// row. UAV 2 hovers at (100, 0) above a GU at (130, 40) with 1 Gbit (buffers of 1 Gbit), so that
+// answering it senses floor(1.5 s * 11.1499 Mbit/s) = 16724792 bit every slot (sense_test.cc);
+// UAV 1 is far away at (-500, -500), out of the GU's reach.
+Config realtime_lost() {
+  return parse_config(
+      "uavs:\n  count: 2\n  start: [[-500, -500], [100, 0]]\n  buffer_bits: 1e9\n"
+      "gus:\n  positions: [[130, 40]]\n  data_bits: 1e9\nepisode:\n  slots: 10\n"
+      "clock:\n  mode: realtime\n  slot_ms: 100\n  lost_ms: 300\n",
+      "env.yaml");
+}
+
+TEST(EnvRole, AUavSilentForLostMsIsLostUntilItsNextAction) {
+  const Config c = realtime_lost();
+  EnvRole env(c, "r", 1);
+  Driver driver(2);
+  // UAV 2's actions of slots 1..5 never come: missed 1, 2, 3, 4, 5; lost from the third missed
+  // slot in a row, slot 3, through 5; its action of slot 6 ends it.
+  driver.on_slot = [&](SlotId id, Port& out) {
+    out.publish(formation(id, 2));
+    out.publish(action(id, 1));
+    if (id.slot < 1 || id.slot > 5) out.publish(action(id, 2));
+  };
+  EXPECT_TRUE(run(env, driver).empty());
+  ASSERT_EQ(driver.rows.size(), 20u);
+  std::vector<const msg::SlotRow*> uav2;
+  for (const msg::SlotRow& row : driver.rows) {
+    if (row.uav() == 2) uav2.push_back(&row);
+  }
+  ASSERT_EQ(uav2.size(), 10u);
+  for (std::uint32_t t = 0; t < 10; ++t) {
+    const msg::SlotRow& row = *uav2[t];
+    ASSERT_EQ(row.slot(), t);
+    const bool lost = t >= 3 && t <= 5;
+    // Missed but not yet lost (slots 1, 2): a hover, sensing as usual.
+    EXPECT_EQ(row.sensed_bits(), lost ? 0 : 16'724'792) << "slot " << t;
+    EXPECT_DOUBLE_EQ(row.x(), 100.0) << "slot " << t;
+    if (!lost) continue;
+    EXPECT_EQ(row.sent_bits(), 0) << "slot " << t;
+    EXPECT_EQ(row.buffer_bits(), uav2[2]->buffer_bits()) << "slot " << t;  // stranded aboard
+  }
+  // And it sends again once it answers: slot 6 starts with the buffer of slot 5.
+  EXPECT_GT(uav2[6]->sent_bits(), 0);
+  EXPECT_EQ(driver.counters.at("lost_uav_slots"), 3u);
+  EXPECT_EQ(driver.counters.at("stranded_bits_max"),
+            static_cast<std::uint64_t>(uav2[2]->buffer_bits()));
+}
+
+TEST(EnvRole, ALostUavStaysLostAcrossAnEpisodeEnd) {
+  // Two episodes of 10 slots; UAV 2 answers only slot 0 of the first: lost from slot 3 of
+  // episode 0 through the end of the run, 7 + 10 = 17 UAV-slots (silence is wall time, not an
+  // episode's).
+  const Config c = realtime_lost();
+  EnvRole env(c, "r", 2);
+  Driver driver(2);
+  driver.on_slot = [&](SlotId id, Port& out) {
+    out.publish(formation(id, 2));
+    out.publish(action(id, 1));
+    if (id.episode == 0 && id.slot == 0) out.publish(action(id, 2));
+  };
+  EXPECT_TRUE(run(env, driver).empty());
+  EXPECT_EQ(driver.counters.at("lost_uav_slots"), 17u);
+}
+
+TEST(EnvRole, LockstepMarksNoUavLost) {
+  const Config c = two_uavs();
+  EnvRole env(c, "r", 1);
+  Driver driver(2);
+  EXPECT_TRUE(run(env, driver).empty());
+  EXPECT_EQ(driver.counters.at("lost_uav_slots"), 0u);
+  EXPECT_EQ(driver.counters.at("stranded_bits_max"), 0u);
 }
 
 }  // namespace

@@ -288,6 +288,23 @@ TEST(Config, AreaMaxMustExceedMin) {
             "5)");
 }
 
+TEST(Config, LostMsMustCoverASlotInRealtime) {
+  EXPECT_EQ(error_of("clock:\n  mode: realtime\n  slot_ms: 200\n  lost_ms: 150\n"),
+            "config error: s.yaml:4: clock.lost_ms: 150 is less than clock.slot_ms in realtime "
+            "mode (allowed: >= 200)");
+  // The default 1000 ms against a longer slot names the key too.
+  const std::string error = error_of("clock:\n  mode: realtime\n  slot_ms: 2000\n");
+  EXPECT_NE(error.find("clock.lost_ms: the default 1000 is less than clock.slot_ms"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error_of("clock:\n  mode: realtime\n  slot_ms: 200\n  lost_ms: 200\n"), "");
+  // Lockstep never marks a UAV lost: the key is not checked against the slot there.
+  EXPECT_EQ(error_of("clock:\n  slot_ms: 2000\n"), "");
+  EXPECT_EQ(error_of("clock:\n  lost_ms: 0\n"),
+            "config error: s.yaml:2: clock.lost_ms: 0 is out of range (allowed: > 0)");
+  EXPECT_DOUBLE_EQ(parse_config("{}", "s.yaml").clock.lost_ms, 1000.0);
+}
+
 // --- lists and the area ---
 
 TEST(Config, GuOutsideAreaNamesIndexAndLine) {
@@ -567,11 +584,13 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "clock.mode",
                                          "clock.slot_ms",
                                          "clock.stall_s",
+                                         "clock.lost_ms",
                                          "latency.u2b_ms",
                                          "latency.u2u_ms",
                                          "latency.jitter_ms",
                                          "dds.domain",
                                          "dds.transport",
+                                         "dds.data_sharing",
                                          "dds.discovery",
                                          "dds.discovery_server",
                                          "dds.extra_readers",

@@ -1,7 +1,8 @@
 // Property test of docs/model.md: over random scenes, random actions and every formation
 // strategy, the conservation invariant holds exactly (bits are integers), no buffer exceeds D_max,
 // no UAV leaves the area, batteries never gain energy, and every formation satisfies eq. (1)
-// without a relay cycle.
+// without a relay cycle; and with UAVs lost at random, a lost UAV neither moves nor gains or loses
+// a bit.
 #include <gtest/gtest.h>
 
 #include "bs_agent/formation_service.h"
@@ -38,8 +39,10 @@ Scenario random_scene(Rng& rng, const std::string& strategy) {
   return s;
 }
 
-TEST(SlotProperty, InvariantsHoldOverRandomSlotsForEveryStrategy) {
-  Rng rng(20261212);
+// Steps 25 random scenes per strategy and checks the invariants after every slot; with
+// `lost_probability` > 0 each UAV is also lost for a slot with that probability, and a lost UAV
+// must then keep its position and its buffer exactly. Returns the slots stepped.
+int step_random_scenes(Rng& rng, double lost_probability) {
   int slots = 0;
   for (const std::string& strategy : formation_strategy_names()) {
     if (strategy == "learned") continue;  // takes its hops from actions
@@ -51,35 +54,57 @@ TEST(SlotProperty, InvariantsHoldOverRandomSlotsForEveryStrategy) {
       std::vector<double> battery(s.uavs.count, s.uavs.battery_j);
       while (!env.episode_over()) {
         const FormationDecision& d = bs.decide(env.status_reports());
-        ASSERT_FALSE(d.formation.check(s.radio.subchannels).has_value())
+        EXPECT_FALSE(d.formation.check(s.radio.subchannels).has_value())
             << strategy << ": " << *d.formation.check(s.radio.subchannels);
         env.apply_formation(d.formation);
         std::vector<Action> actions(s.uavs.count);
         for (auto& a : actions) a = {rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5)};
+        std::vector<bool> lost(s.uavs.count, false);
+        if (lost_probability > 0.0) {
+          for (int i = 0; i < s.uavs.count; ++i) lost[i] = rng.uniform(0.0, 1.0) < lost_probability;
+          env.mark_lost(lost);
+        }
+        const WorldState before = env.state();
         env.step(actions);
         ++slots;
 
         const WorldState& w = env.state();
         std::int64_t total = w.delivered_bits;
         for (std::int64_t b : w.gu_remaining_bits) {
-          ASSERT_GE(b, 0);
+          EXPECT_GE(b, 0);
           total += b;
         }
         for (int i = 0; i < s.uavs.count; ++i) {
           const UavState& u = w.uavs[i];
           total += u.buffer_bits;
-          ASSERT_GE(u.buffer_bits, 0);
-          ASSERT_LE(u.buffer_bits, s.uavs.buffer_bits) << strategy << " uav " << i + 1;
-          ASSERT_TRUE(s.area.contains(u.position)) << strategy << " uav " << i + 1;
-          ASSERT_LE(u.battery_j, battery[i]);
-          ASSERT_GE(u.battery_j, 0.0);
+          EXPECT_GE(u.buffer_bits, 0);
+          EXPECT_LE(u.buffer_bits, s.uavs.buffer_bits) << strategy << " uav " << i + 1;
+          EXPECT_TRUE(s.area.contains(u.position)) << strategy << " uav " << i + 1;
+          EXPECT_LE(u.battery_j, battery[i]);
+          EXPECT_GE(u.battery_j, 0.0);
           battery[i] = u.battery_j;
+          if (!lost[i]) continue;
+          // Lost: hovered, and nothing came aboard or left.
+          EXPECT_EQ(u.position.x, before.uavs[i].position.x) << strategy << " uav " << i + 1;
+          EXPECT_EQ(u.position.y, before.uavs[i].position.y) << strategy << " uav " << i + 1;
+          EXPECT_EQ(u.buffer_bits, before.uavs[i].buffer_bits) << strategy << " uav " << i + 1;
         }
-        ASSERT_EQ(total, workload) << strategy << " slot " << w.slot;
+        EXPECT_EQ(total, workload) << strategy << " slot " << w.slot;
+        if (::testing::Test::HasFailure()) return slots;
       }
     }
   }
-  EXPECT_GE(slots, 1000);
+  return slots;
+}
+
+TEST(SlotProperty, InvariantsHoldOverRandomSlotsForEveryStrategy) {
+  Rng rng(20261212);
+  EXPECT_GE(step_random_scenes(rng, 0.0), 1000);
+}
+
+TEST(SlotProperty, InvariantsHoldWithUavsLostAtRandom) {
+  Rng rng(20260601);
+  EXPECT_GE(step_random_scenes(rng, 0.3), 1000);
 }
 
 }  // namespace
