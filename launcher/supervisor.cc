@@ -117,8 +117,9 @@ class Fd {
 
 }  // namespace
 
-Supervisor::Supervisor(std::vector<ChildSpec> children, FailureHandler on_failure)
-    : on_failure_(std::move(on_failure)) {
+Supervisor::Supervisor(std::vector<ChildSpec> children, FailureHandler on_failure,
+                       std::chrono::milliseconds restart_delay)
+    : on_failure_(std::move(on_failure)), restart_delay_(restart_delay) {
   for (auto& spec : children) children_.push_back(Child{std::move(spec)});
 }
 
@@ -210,20 +211,31 @@ void Supervisor::record_exit(Child& child, int wait_status, bool stopping) {
   if (on_failure_ && !stopping_) {
     verdict = on_failure_(child.spec, cause);
     if (!verdict) {
-      try {
-        spawn(child);
+      if (restart_delay_.count() > 0) {
+        child.state = State::kRestarting;
+        child.restart_at = std::chrono::steady_clock::now() + restart_delay_;
         return;
-      } catch (const std::runtime_error& e) {
-        verdict = std::string("restart failed: ") + e.what();
       }
+      return restart(child);
     }
   }
   child.state = State::kFailed;
   failures_.push_back(std::move(*verdict));
 }
 
+void Supervisor::restart(Child& child) {
+  try {
+    spawn(child);
+  } catch (const std::runtime_error& e) {
+    child.state = State::kFailed;
+    failures_.push_back(std::string("restart failed: ") + e.what());
+  }
+}
+
 std::optional<std::string> Supervisor::poll() {
+  const auto now = std::chrono::steady_clock::now();
   for (auto& child : children_) {
+    if (child.state == State::kRestarting && now >= child.restart_at) restart(child);
     if (child.state != State::kRunning) continue;
     int status = 0;
     if (::waitpid(child.pid, &status, WNOHANG) == child.pid) record_exit(child, status, false);
@@ -241,7 +253,10 @@ bool Supervisor::all_exited_ok() const {
 
 void Supervisor::stop_all(std::chrono::milliseconds grace) {
   stopping_ = true;  // a child that ends now is not started again
-  poll();            // whoever already ended by itself is a result, not something we stopped
+  for (auto& child : children_) {
+    if (child.state == State::kRestarting) child.state = State::kStopped;
+  }
+  poll();  // whoever already ended by itself is a result, not something we stopped
   auto signal_running = [&](int sig) {
     for (const auto& child : children_) {
       // The whole group, so whatever a child started goes too; the pid cannot have been reused

@@ -36,7 +36,10 @@ class Supervisor {
   using FailureHandler =
       std::function<std::optional<std::string>(const ChildSpec&, const std::string& cause)>;
 
-  explicit Supervisor(std::vector<ChildSpec> children, FailureHandler on_failure = {});
+  // `restart_delay`: how long a failed child the handler restarts stays down first (swarm
+  // --restart-delay; 0: at once). The wait is the poll()s': nothing blocks meanwhile.
+  explicit Supervisor(std::vector<ChildSpec> children, FailureHandler on_failure = {},
+                      std::chrono::milliseconds restart_delay = std::chrono::milliseconds(0));
   ~Supervisor();  // stop_all(): no child is left running, whatever the exit path
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
@@ -65,20 +68,25 @@ class Supervisor {
   std::vector<pid_t> pids() const;
 
  private:
-  enum class State { kNotStarted, kRunning, kDone, kFailed, kStopped };
+  // kRestarting: failed, to be started again at restart_at.
+  enum class State { kNotStarted, kRunning, kRestarting, kDone, kFailed, kStopped };
   struct Child {
     ChildSpec spec;
     pid_t pid = 0;
     State state = State::kNotStarted;
+    std::chrono::steady_clock::time_point restart_at{};
   };
 
   void spawn(Child& child);
+  // Starts `child` again; a restart that cannot exec is a failure.
+  void restart(Child& child);
   // Records the wait status of a reaped child; `stopping` = we asked it to end.
   void record_exit(Child& child, int wait_status, bool stopping);
 
   std::vector<Child> children_;
   std::vector<std::string> failures_;
   FailureHandler on_failure_;
+  std::chrono::milliseconds restart_delay_;
   bool stopping_ = false;
 };
 

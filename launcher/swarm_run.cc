@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -199,7 +200,8 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
           ? Supervisor::FailureHandler([&](const ChildSpec& c, const std::string& why) {
               return restarts.on_failure(c, why);
             })
-          : Supervisor::FailureHandler());
+          : Supervisor::FailureHandler(),
+      std::chrono::milliseconds(std::llround(options.restart_delay_s * 1000.0)));
   std::string failure;
   try {
     supervisor.start();
@@ -265,6 +267,10 @@ void add_swarm(CLI::App& app, Commands& commands) {
                   "deaths in a row of one process at one slot before the run stops")
       ->check(CLI::PositiveNumber)
       ->default_str("3");
+  cmd->add_option("--restart-delay", a->swarm.restart_delay_s,
+                  "seconds a role process that died stays down before it is started again")
+      ->check(CLI::NonNegativeNumber)
+      ->default_str("0");
   commands.add(cmd, [cmd, a] {
     SwarmOptions& swarm = a->swarm;
     std::optional<ResumePlan> plan;

@@ -25,6 +25,9 @@ struct SwarmOptions {
   // never: its death stops the run. restart_limit: deaths in a row at one position it survives.
   bool restart_on_failure = true;
   int restart_limit = 3;
+  // --restart-delay: seconds a dead role stays down before it is started again (to see what its
+  // absence does, e.g. a UAV lost in realtime); 0: at once.
+  double restart_delay_s = 0.0;
   // A resumed run (`--resume`): out_dir is continued from `start`; the BS restores resume_file,
   // which is empty when the run starts over (an interrupted run without a checkpoint).
   bool resume = false;

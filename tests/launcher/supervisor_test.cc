@@ -90,6 +90,45 @@ TEST(Supervisor, AFailureHandlerStartsTheChildAgainUntilItGivesUp) {
   EXPECT_TRUE(fs::exists(marker));
 }
 
+TEST(Supervisor, ARestartDelayKeepsTheChildDownThatLong) {
+  const fs::path dir = fresh_dir("restart_delay");
+  const std::string starts = (dir / "starts").string();
+  // Each start appends its time in ms; the first fails, the second succeeds.
+  const std::string script =
+      "date +%s%3N >> " + starts + "; [ $(wc -l < " + starts + ") -ge 2 ] && exit 0; exit 5";
+  Supervisor supervisor(
+      {{"uav 2", {"/bin/sh", "-c", script}, {}, ""}},
+      [](const ChildSpec&, const std::string&) { return std::nullopt; }, 600ms);
+  supervisor.start();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        supervisor.poll();
+        return supervisor.all_exited_ok();
+      },
+      5s));
+  std::ifstream in(starts);
+  long long first = 0, second = 0;
+  in >> first >> second;
+  // Down at least the 600 ms (the first run itself takes some ms more).
+  EXPECT_GE(second - first, 600);
+  EXPECT_LT(second - first, 3000);
+  EXPECT_TRUE(supervisor.failures().empty());
+}
+
+TEST(Supervisor, StopAllEndsAChildWaitingForItsRestart) {
+  Supervisor supervisor(
+      {{"uav 2", {"/bin/sh", "-c", "exit 5"}, {}, ""}},
+      [](const ChildSpec&, const std::string&) { return std::nullopt; }, 60s);
+  supervisor.start();
+  std::this_thread::sleep_for(200ms);
+  EXPECT_FALSE(supervisor.poll().has_value());  // died, waits for its restart: no failure
+  const auto t0 = std::chrono::steady_clock::now();
+  supervisor.stop_all(500ms);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2s);
+  EXPECT_FALSE(supervisor.all_exited_ok());
+  EXPECT_TRUE(supervisor.failures().empty());
+}
+
 TEST(Supervisor, PollNamesTheChildAndHowItFailed) {
   Supervisor supervisor({{"env", {"/bin/sleep", "30"}, {}, ""},
                          {"bs", {"/bin/sh", "-c", "exit 3"}, {}, ""},
