@@ -130,7 +130,9 @@ TEST_P(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
   ASSERT_GE(rows(), 2) << read_file(dir / "killed.log");
   ASSERT_EQ(children.size(), 5u) << "env, bs and 3 UAVs";
   // The watch sees what it looks for: each of the 6 participants has a segment of its own.
-  if (restart == "never") ASSERT_GE(run_files.size(), 6u);
+  if (restart == "never") {
+    ASSERT_GE(run_files.size(), 6u);
+  }
   if (restart == "on-failure") {
     ASSERT_TRUE(run_files.empty()) << *run_files.begin();
     ASSERT_TRUE(fs::exists(run / "journal" / "env.journal"));

@@ -32,7 +32,7 @@ constexpr int kUavs = 3;
 std::string swarm_args(const fs::path& out, const std::string& run_id) {
   return "swarm --config " + kPaper + " --episodes 2 --seed 4 --uavs " + std::to_string(kUavs) +
          " --policy random --set episode.slots=30 --set clock.stall_s=20 "
-         "--set dds.extra_readers=1 --run-id " +
+         "--set dds.extra_readers=1 --restart never --run-id " +
          run_id + " --out " + out.string();
 }
 
