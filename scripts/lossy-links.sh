@@ -54,25 +54,8 @@ netns_make_hosts
 
 # --- the run: multihost-smoke.sh's (2 training episodes of 40 slots, 32-transition batches, an
 # evaluation); every rate runs it again with a run id of its own ----------------------------------
-domain=5 uavs=3
-cat >"$tmp/run.yaml" <<EOF
-seed: 3
-uavs:
-  count: $uavs
-episode:
-  slots: 40
-clock:
-  mode: lockstep
-learn:
-  algo: bo_maddpg
-  eval_every: 2
-  batch: 32
-  actor_hidden: [16, 16]
-  critic_hidden: [16, 16]
-dds:
-  domain: $domain
-  transport: udp
-EOF
+domain=5 uavs=3  # netns_write_run's
+netns_write_run "$tmp/run.yaml"
 episodes=2
 
 say "skyweave sim (the reference)"

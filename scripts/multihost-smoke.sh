@@ -38,26 +38,8 @@ source "$root/scripts/lib/netns-hosts.sh"
 netns_prepare
 netns_make_hosts
 
-# --- the run: BO-MADDPG training in lockstep, small (2 x 40 slots, 32-transition batches), with an
-# evaluation; a domain other than 0, which the server does not care about --------------------------
-cat >"$tmp/run.yaml" <<'EOF'
-seed: 3
-uavs:
-  count: 3
-episode:
-  slots: 40
-clock:
-  mode: lockstep
-learn:
-  algo: bo_maddpg
-  eval_every: 2
-  batch: 32
-  actor_hidden: [16, 16]
-  critic_hidden: [16, 16]
-dds:
-  domain: 5
-  transport: udp
-EOF
+# --- the run: netns_write_run's (BO-MADDPG training in lockstep, small, domain 5) -----------------
+netns_write_run "$tmp/run.yaml"
 episodes=2
 
 say "skyweave sim (the reference)"

@@ -33,7 +33,7 @@ void fly(const Scenario& s, const std::vector<Action>& actions, WorldState& w) {
     UavState& u = w.uavs[i];
     double speed = 0.0;
     // A lost UAV hovers whatever action stands in for its own (the env's is a hover already).
-    if (u.alive() && !u.lost) u.position = fly_to(s, u.position, actions[i], &speed);
+    if (u.serving()) u.position = fly_to(s, u.position, actions[i], &speed);
     w.last[i].speed_mps = speed;
   }
 }

@@ -110,6 +110,30 @@ netns_prepare() {
   trap 'say "interrupted (SIGTERM)"; exit 143' TERM
 }
 
+netns_write_run() {  # netns_write_run FILE: the run of the scripts, to step with --episodes 2
+  # BO-MADDPG training in lockstep, small (2 x 40 slots, 32-transition batches), with an
+  # evaluation; 3 UAVs; a domain other than 0, which the server does not care about; UDP,
+  # the transport that crosses hosts.
+  cat >"$1" <<'EOF'
+seed: 3
+uavs:
+  count: 3
+episode:
+  slots: 40
+clock:
+  mode: lockstep
+learn:
+  algo: bo_maddpg
+  eval_every: 2
+  batch: 32
+  actor_hidden: [16, 16]
+  critic_hidden: [16, 16]
+dds:
+  domain: 5
+  transport: udp
+EOF
+}
+
 tail_log() {  # tail_log NAME: the end of a process's log, for a failure message
   say "--- last lines of $1's log ---"
   tail -n 25 "$tmp/logs/$1.log" >&2 || true

@@ -1,6 +1,7 @@
 // Running the real `skyweave` binary from tests: exit code, stderr, and files of the run directory.
 #pragma once
 
+#include <sys/types.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace skyweave::testing {
 
@@ -81,6 +83,22 @@ inline std::filesystem::path scratch(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// The pids of the live role programs (skyweave-env, -bs, -uav) whose command line, its arguments
+// joined by spaces and ended by one, holds `needle`: "--run-id R ", "--journal FILE ".
+inline std::vector<pid_t> role_processes_with(const std::string& needle) {
+  std::vector<pid_t> pids;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_file(entry.path() / "cmdline");
+    const std::string program = cmdline.substr(0, cmdline.find('\0'));
+    if (std::filesystem::path(program).filename().string().rfind("skyweave-", 0) != 0) continue;
+    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+    if (cmdline.find(needle) != std::string::npos) pids.push_back(std::stoi(name));
+  }
+  return pids;
 }
 
 }  // namespace skyweave::testing

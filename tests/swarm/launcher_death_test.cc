@@ -41,22 +41,6 @@ std::string training_args() {
          "--set learn.critic_hidden=[16,16] --set clock.stall_s=30";
 }
 
-// The role programs of run `run_id`: processes of skyweave-env, -bs, -uav given `--run-id RUN_ID`.
-std::vector<pid_t> processes_of_run(const std::string& run_id) {
-  std::vector<pid_t> pids;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const std::string cmdline = read_file(entry.path() / "cmdline");
-    const std::string program = cmdline.substr(0, cmdline.find('\0'));
-    if (fs::path(program).filename().string().rfind("skyweave-", 0) == 0 &&
-        cmdline.find(std::string("\0--run-id\0", 10) + run_id + '\0') != std::string::npos) {
-      pids.push_back(std::stoi(name));
-    }
-  }
-  return pids;
-}
-
 // The files in /dev/shm that process `pid` maps or has open: the run's files, when asked of every
 // process of the run.
 std::set<std::string> shm_files_of(pid_t pid) {
@@ -118,7 +102,7 @@ TEST_P(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   const pid_t launcher_pid = std::atoi(read_file(pid_file).c_str());
-  const std::vector<pid_t> children = processes_of_run(run_id);
+  const std::vector<pid_t> children = testing::role_processes_with("--run-id " + run_id + " ");
   std::set<std::string> run_files;
   for (pid_t pid : children) run_files.merge(shm_files_of(pid));
   if (launcher_pid > 0) {
@@ -165,7 +149,7 @@ TEST_P(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
         << "child " << pid << " status " << status;
   }
-  EXPECT_TRUE(processes_of_run(run_id).empty());
+  EXPECT_TRUE(testing::role_processes_with("--run-id " + run_id + " ").empty());
   EXPECT_TRUE(files_left().empty()) << "left behind: " << files_left().front();
   for (const std::string& f : list_fastdds_shm_segments()) {
     EXPECT_NE(std::find(shm_before.begin(), shm_before.end(), f), shm_before.end())

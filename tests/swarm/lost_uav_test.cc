@@ -58,19 +58,6 @@ std::vector<Row> read_slots(const fs::path& file) {
   return rows;
 }
 
-// The pid of the one process whose command line holds `needle`, or 0.
-pid_t process_with(const std::string& needle) {
-  std::set<pid_t> found;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = read_file(entry.path() / "cmdline");
-    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
-    if (cmdline.find(needle) != std::string::npos) found.insert(std::stoi(name));
-  }
-  return found.size() == 1 ? *found.begin() : 0;
-}
-
 TEST(LostUav, AKilledUavIsLostWhileAwayAndNoBitIsDestroyed) {
   constexpr int kUavs = 3, kSlots = 80, kLostAfter = 3;  // ceil(300 ms / 100 ms)
   const fs::path dir = scratch("lost-uav"), run = dir / "run";
@@ -99,7 +86,9 @@ TEST(LostUav, AKilledUavIsLostWhileAwayAndNoBitIsDestroyed) {
       // A record being written: read again.
     }
   }
-  const pid_t victim = process_with("--journal " + journal.string());
+  const std::vector<pid_t> found =
+      testing::role_processes_with("--journal " + journal.string() + " ");
+  const pid_t victim = found.size() == 1 ? found.front() : 0;
   if (reached && victim > 0) ::kill(victim, SIGKILL);
   launcher.join();
   ASSERT_TRUE(reached) << swarm.output;

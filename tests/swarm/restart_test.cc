@@ -6,14 +6,17 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "common/app/journaled_role.h"
+#include "common/transport/dds/shm_cleanup.h"
 #include "tests/launcher/cli_util.h"
 
 namespace skyweave {
@@ -37,26 +40,6 @@ const std::string kArgs =
 const char* const kResults[] = {"episodes.csv", "slots.csv", "eval.csv", "decisions.csv",
                                 "checkpoints/checkpoint.bin"};
 
-// The pids of the processes whose command line holds `needle` (NUL-separated arguments joined
-// by spaces), read from /proc.
-std::set<pid_t> processes_with(const std::string& needle) {
-  std::set<pid_t> out;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = read_file(entry.path() / "cmdline");
-    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
-    if (cmdline.find(needle) != std::string::npos) out.insert(std::stoi(name));
-  }
-  return out;
-}
-
-std::set<std::string> shm_files() {
-  std::set<std::string> out;
-  for (const auto& e : fs::directory_iterator("/dev/shm")) out.insert(e.path().filename());
-  return out;
-}
-
 class RoleKilled : public ::testing::TestWithParam<const char*> {
  protected:
   static void SetUpTestSuite() {
@@ -74,7 +57,7 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
   for (char& c : file) c = c == ' ' ? '-' : c;
   const fs::path dir = scratch("restart-" + file), run = dir / "run";
   const std::string run_id = "restart-" + file + "-" + std::to_string(::getpid());
-  const std::set<std::string> shm_before = shm_files();
+  const std::vector<std::string> shm_before = list_fastdds_shm_segments();
 
   testing::CommandResult swarm;
   std::thread launcher([&] {
@@ -97,8 +80,9 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
       // A record being written: read again.
     }
   }
-  const std::set<pid_t> victims = processes_with("--journal " + journal.string());
-  if (reached && victims.size() == 1) ::kill(*victims.begin(), SIGKILL);
+  const std::vector<pid_t> victims =
+      testing::role_processes_with("--journal " + journal.string() + " ");
+  if (reached && victims.size() == 1) ::kill(victims.front(), SIGKILL);
   launcher.join();
   ASSERT_TRUE(reached) << "the journal of " << role << " never reached episode 1, slot 12\n"
                        << swarm.output;
@@ -121,10 +105,10 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
   EXPECT_NE(read_file(run / "logs" / (file + ".log")).find("restarted: replayed"),
             std::string::npos);
   // Nothing of the run is left: no process, no shared-memory file.
-  EXPECT_TRUE(processes_with("--run-id " + run_id).empty());
+  EXPECT_TRUE(testing::role_processes_with("--run-id " + run_id + " ").empty());
   std::set<std::string> left;
-  for (const auto& f : shm_files()) {
-    if (!shm_before.count(f)) left.insert(f);
+  for (const auto& f : list_fastdds_shm_segments()) {
+    if (std::find(shm_before.begin(), shm_before.end(), f) == shm_before.end()) left.insert(f);
   }
   EXPECT_TRUE(left.empty()) << left.size() << " new files in /dev/shm, e.g. " << *left.begin();
 }

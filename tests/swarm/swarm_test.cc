@@ -233,22 +233,6 @@ TEST(Swarm, RunJsonAndTheLogsNameDomainDiscoveryProfileAndBuild) {
   }
 }
 
-// pids of live processes whose command line contains `needle`.
-std::vector<pid_t> processes_with(const std::string& needle) {
-  std::vector<pid_t> pids;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = read_file(entry.path() / "cmdline");
-    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find(needle) != std::string::npos &&
-        cmdline.find("skyweave-") != std::string::npos) {
-      pids.push_back(std::stoi(name));
-    }
-  }
-  return pids;
-}
-
 // With --restart never (with the default, the UAV is started again: restart_test.cc).
 TEST(Swarm, KillingAUavStopsTheSwarmNamingItAndLeavesNothingBehind) {
   const fs::path dir = scratch("swarm-kill");
@@ -268,7 +252,7 @@ TEST(Swarm, KillingAUavStopsTheSwarmNamingItAndLeavesNothingBehind) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const std::string episodes = read_file(dir / "run" / "episodes.csv");
     if (std::count(episodes.begin(), episodes.end(), '\n') < 2) continue;
-    const auto pids = processes_with("--id 2 ");
+    const auto pids = testing::role_processes_with("--id 2 ");
     for (pid_t p : pids) {
       const std::string cmd = read_file("/proc/" + std::to_string(p) + "/cmdline");
       if (cmd.find(run_id) != std::string::npos) victim = p;
@@ -283,7 +267,7 @@ TEST(Swarm, KillingAUavStopsTheSwarmNamingItAndLeavesNothingBehind) {
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.output.find("uav 2"), std::string::npos) << result.output;
   EXPECT_LT(stop_s, 10.0);
-  EXPECT_TRUE(processes_with(run_id).empty()) << "a child of the run is still alive";
+  EXPECT_TRUE(testing::role_processes_with(run_id).empty()) << "a child of the run is still alive";
   const auto shm_after = list_fastdds_shm_segments();
   for (const auto& seg : shm_after) {
     EXPECT_NE(std::find(shm_before.begin(), shm_before.end(), seg), shm_before.end())
