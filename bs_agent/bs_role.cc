@@ -36,6 +36,7 @@ void BsRole::publish_policies(Port& out) {
 }
 
 void BsRole::on_message(const Message& m, Port& out) {
+  snapshot_due_ = false;
   if (finished_) return;
   if (const auto* s = std::get_if<msg::SlotStart>(&m)) return on_slot(*s, out);
   if (const auto* s = std::get_if<msg::Status>(&m)) return on_status(*s, out);
@@ -49,8 +50,9 @@ void BsRole::on_experience(const msg::Experience& e, Port& out) {
     const Trainer::Step step = trainer_->step();
     if (step.sync) publish_policies(out);
     const int every = config_.learn.checkpoint_every;
-    if (step.episode_end && sink_ && every > 0 && trainer_->train_episodes() % every == 0) {
-      sink_(trainer_->checkpoint(), trainer_->train_episodes());
+    if (step.episode_end && every > 0 && trainer_->train_episodes() % every == 0) {
+      if (sink_) sink_(trainer_->checkpoint(), trainer_->train_episodes());
+      snapshot_due_ = true;
     }
   }
   maybe_finish(out);
@@ -151,6 +153,7 @@ std::optional<TimeNs> BsRole::next_deadline() const {
 }
 
 void BsRole::on_deadline(TimeNs, Port& out) {
+  snapshot_due_ = false;
   if (current_ && (!decided_ || *current_ > *decided_)) decide(*current_, out);
 }
 

@@ -10,6 +10,10 @@
 // hands a checkpoint payload to its sink every `learn.checkpoint_every` training episodes and at
 // the end. It finishes once the run has ended AND every training transition is trained on (the
 // last reports may arrive after the env's end of run).
+//
+// Snapshots (port.h): at each of those checkpoints the BS's whole state (the trainer's, the
+// formation in force, the reports it holds, its counters) can be saved, so that a restarted BS
+// restores it and replays only the journal's tail (bs_role_state.cc).
 #pragma once
 
 #include <cstdint>
@@ -51,6 +55,11 @@ class BsRole final : public Role {
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
 
+  bool saves_state() const override { return trainer_.has_value(); }
+  bool snapshot_due() const override { return snapshot_due_ && trainer_ && trainer_->idle(); }
+  std::vector<std::uint8_t> save_state() const override;
+  void restore_state(std::span<const std::uint8_t> state) override;
+
  private:
   struct Report {
     UavStatus status;
@@ -87,6 +96,7 @@ class BsRole final : public Role {
   CheckpointSink sink_;
   bool run_ended_ = false;
   bool finished_ = false;
+  bool snapshot_due_ = false;  // the last event ended a checkpoint's episode
 };
 
 }  // namespace skyweave

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "common/formation/strategy.h"
@@ -21,6 +22,8 @@ class FormationService {
   const FormationDecision& decide(const std::vector<UavStatus>& status);
 
   const FormationDecision& last() const { return last_; }
+  // The decision in force, as a snapshot of the BS saved it.
+  void restore(FormationDecision last) { last_ = std::move(last); }
 
  private:
   const Scenario& scenario_;

@@ -188,4 +188,27 @@ void Trainer::restore(std::span<const std::uint8_t> payload, const std::string& 
   next_ = next_training_slot();
 }
 
+std::vector<std::uint8_t> Trainer::save_state() const {
+  if (!idle()) throw std::logic_error("trainer: a snapshot while reports wait for their slot");
+  learn::ByteWriter w;
+  w.put_u32(next_.episode);
+  w.put_u32(next_.slot);
+  w.put_u64(skipped_);
+  std::vector<std::uint8_t> bytes = w.bytes();
+  const std::vector<std::uint8_t> payload = checkpoint();
+  bytes.insert(bytes.end(), payload.begin(), payload.end());
+  return bytes;
+}
+
+void Trainer::restore_state(std::span<const std::uint8_t> state, const std::string& what) {
+  constexpr std::size_t kHead = 4 + 4 + 8;
+  if (state.size() < kHead) throw std::runtime_error(what + ": truncated trainer state");
+  learn::ByteReader r(state.first(kHead), what);
+  const SlotId next{r.get_u32(), r.get_u32()};
+  const std::uint64_t skipped = r.get_u64();
+  restore(state.subspan(kHead), what);
+  next_ = next;
+  skipped_ = skipped;
+}
+
 }  // namespace skyweave

@@ -76,6 +76,13 @@ class Trainer {
   // Throws std::runtime_error naming `what` when the payload does not fit this configuration.
   void restore(std::span<const std::uint8_t> payload, const std::string& what);
 
+  // Whether no report waits for its slot: the trainer's whole state is then its checkpoint
+  // payload, the slot awaited and the skipped count (a snapshot of the BS, bs_role.h).
+  bool idle() const { return window_.empty(); }
+  // That state; requires idle(). restore_state() throws like restore().
+  std::vector<std::uint8_t> save_state() const;
+  void restore_state(std::span<const std::uint8_t> state, const std::string& what);
+
  private:
   const Config& config_;
   EpisodeSchedule schedule_;

@@ -10,6 +10,13 @@
 // already wrote). What the dead process never received its peers still hold: the topics a
 // restarted role reads are transient local (qos.cc), so its new readers get the last samples of
 // every writer; the ones it had already journaled are dropped here unseen.
+//
+// Snapshots: after an event that leaves a role able to write its whole state due to (port.h
+// Role::snapshot_due; the BS at its checkpoints), the journal starts over from one snapshot
+// record: that state, the hashes of every message journaled so far (redeliveries are still
+// dropped) and the event's outputs (sent again on a restart that has no later event). A restart
+// then restores the snapshot and replays only what followed it: its time and the journal's size
+// stay bounded by the snapshot period instead of growing with the run.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +33,7 @@
 namespace skyweave {
 
 struct ReplaySummary {
+  bool from_snapshot = false;    // restored a snapshot, then replayed what followed it
   std::size_t events = 0;        // journaled events replayed
   std::uint64_t torn_bytes = 0;  // the torn record cut off the journal's end
   std::size_t resent = 0;        // outputs of the last event published again
@@ -41,8 +49,9 @@ struct JournalPosition {
 };
 std::optional<JournalPosition> journal_position(const std::filesystem::path& journal);
 
-// One journaled event as text: "start", "deadline 1797470559951000000", or a message's topic with
-// its episode, slot and UAV where it has them ("skyweave/policy uav 2 slot 14").
+// One journaled event as text: "start", "deadline 1797470559951000000", a message's topic with
+// its episode, slot and UAV where it has them ("skyweave/policy uav 2 slot 14"), or "snapshot"
+// with its size and the position it was taken at.
 std::vector<std::string> describe_journal(const std::filesystem::path& journal);
 
 class JournaledRole final : public Role {
@@ -68,9 +77,14 @@ class JournaledRole final : public Role {
   // Samples dropped because the journal already had them (redelivered to the restarted reader).
   std::uint64_t dropped_as_journaled() const { return dropped_; }
   std::uint64_t journal_bytes() const { return writer_->bytes_written(); }
+  std::uint64_t snapshots() const { return snapshots_; }
 
  private:
   void replay(Port& out);
+  // What every live event ends with: the outputs kept for a snapshot, and the snapshot if due.
+  void after_event();
+  void write_snapshot();
+  void note_position(const Message& m);
 
   Role& role_;
   dds::MessageCodec codec_;
@@ -78,9 +92,15 @@ class JournaledRole final : public Role {
   std::optional<JournalWriter> writer_;
   std::string buffer_;
   // Hashes of the replayed messages' bytes: a redelivered sample is byte for byte the same.
-  std::unordered_set<std::size_t> journaled_;
+  std::unordered_set<std::uint64_t> journaled_;
   std::optional<ReplaySummary> replayed_;
   std::uint64_t dropped_ = 0;
+  // A role that saves its state: the outputs of the event being handled, and the wire position
+  // of the last message journaled (for the snapshot record).
+  std::vector<std::pair<Message, PublishOptions>> outputs_;
+  std::vector<std::uint64_t> live_;  // hashes of the messages journaled live, for the snapshot
+  std::optional<JournalPosition> position_;
+  std::uint64_t snapshots_ = 0;
 };
 
 }  // namespace skyweave

@@ -38,9 +38,10 @@ class LoggedRole : public Role {
     if (journal_ && journal_->replayed()) {
       const ReplaySummary& r = *journal_->replayed();
       spdlog::info(
-          "{}: restarted: replayed {} journaled events in {:.2f} s ({} torn bytes cut off), sent "
+          "{}: restarted: replayed {} journaled events{} in {:.2f} s ({} torn bytes cut off), sent "
           "the last one's {} output(s) again; continuing",
-          role_.name(), r.events, r.seconds, r.torn_bytes, r.resent);
+          role_.name(), r.events, r.from_snapshot ? " after its snapshot" : "", r.seconds,
+          r.torn_bytes, r.resent);
     }
   }
   void on_message(const Message& m, Port& out) override { role_.on_message(m, out); }
@@ -138,8 +139,11 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
                       journaled ? &*journaled : nullptr);
     run_role_over_dds(logged, options, &stats);
     if (journaled) {
-      spdlog::info("{}: journal {} bytes; {} redelivered sample(s) it had dropped", role->name(),
-                   journaled->journal_bytes(), journaled->dropped_as_journaled());
+      spdlog::info(
+          "{}: journal {} bytes, {} snapshot(s) written; {} redelivered sample(s) it had "
+          "dropped",
+          role->name(), journaled->journal_bytes(), journaled->snapshots(),
+          journaled->dropped_as_journaled());
     }
   } catch (const std::exception& e) {
     if (termination.requested()) termination.end(role->name(), a.run_id);

@@ -112,6 +112,34 @@ JournalWriter::~JournalWriter() {
 }
 
 void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
+  write_record(fd_, kind, payload);
+  bytes_ += buffer_.size();
+}
+
+void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
+  const std::string tmp = name_ + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("journal " + tmp + ": " + errno_text());
+  try {
+    if (::write(fd, kHeader.data(), kHeader.size()) != static_cast<ssize_t>(kHeader.size())) {
+      throw std::runtime_error("journal " + tmp + ": write: " + errno_text());
+    }
+    write_record(fd, kind, payload);
+    if (::rename(tmp.c_str(), name_.c_str()) != 0) {
+      throw std::runtime_error("journal " + tmp + ": rename over " + name_ + ": " + errno_text());
+    }
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  // The renamed file is the journal now; its descriptor appends to it.
+  ::close(fd_);
+  fd_ = fd;
+  bytes_ = kHeader.size() + buffer_.size();
+}
+
+void JournalWriter::write_record(int fd, std::uint8_t kind, std::string_view payload) {
   if (payload.size() > 0xFFFFFFFFU)
     throw std::runtime_error("journal " + name_ + ": record too large");
   buffer_.clear();
@@ -121,12 +149,11 @@ void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
   buffer_.append(payload);
   std::size_t done = 0;
   while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    const ssize_t n = ::write(fd, buffer_.data() + done, buffer_.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw std::runtime_error("journal " + name_ + ": write: " + errno_text());
     done += static_cast<std::size_t>(n);
   }
-  bytes_ += buffer_.size();
 }
 
 }  // namespace skyweave

@@ -8,6 +8,9 @@
 // is the kernel's), though not that of the machine (no fsync: a restart replays a crashed
 // process, not a crashed host). A kill during a write leaves at most one torn record at the end;
 // opening the file finds it by its length or checksum and cuts it off, keeping every complete one.
+// A journal can also start over from one record that stands for everything before it (a role's
+// snapshot): the new file is written beside the old one and renamed over it, so a kill at any
+// point leaves one of the two, whole.
 #pragma once
 
 #include <cstdint>
@@ -47,9 +50,14 @@ class JournalWriter {
 
   // One record, in one write(2). Throws std::runtime_error on a short write (disk full).
   void append(std::uint8_t kind, std::string_view payload);
+  // The journal becomes the header and this one record: FILE.tmp, then renamed over FILE.
+  void replace(std::uint8_t kind, std::string_view payload);
+  // The file's size: the header and the records written.
   std::uint64_t bytes_written() const { return bytes_; }
 
  private:
+  void write_record(int fd, std::uint8_t kind, std::string_view payload);
+
   int fd_ = -1;
   std::string name_;
   std::string buffer_;  // header + payload of the record being written, reused

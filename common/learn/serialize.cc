@@ -79,9 +79,21 @@ void ByteWriter::put_raw(const void* data, std::size_t n) {
 void ByteWriter::put_u32(std::uint32_t v) { put_raw(&v, sizeof v); }
 void ByteWriter::put_u64(std::uint64_t v) { put_raw(&v, sizeof v); }
 
+void ByteWriter::put_f64(double v) { put_raw(&v, sizeof v); }
+
 void ByteWriter::put_floats(std::span<const float> v) {
   put_u64(v.size());
   put_raw(v.data(), v.size_bytes());
+}
+
+void ByteWriter::put_doubles(std::span<const double> v) {
+  put_u64(v.size());
+  put_raw(v.data(), v.size_bytes());
+}
+
+void ByteWriter::put_bytes(std::string_view v) {
+  put_u64(v.size());
+  put_raw(v.data(), v.size());
 }
 
 void ByteWriter::put_mlp(const Mlp& mlp) { put_floats(mlp_to_floats(mlp)); }
@@ -132,6 +144,32 @@ std::uint32_t ByteReader::get_u32() {
 std::uint64_t ByteReader::get_u64() {
   std::uint64_t v;
   get_raw(&v, sizeof v, "u64");
+  return v;
+}
+
+double ByteReader::get_f64() {
+  double v;
+  get_raw(&v, sizeof v, "f64");
+  return v;
+}
+
+std::vector<double> ByteReader::get_doubles() {
+  const std::uint64_t n = get_u64();
+  if (n > (bytes_.size() - pos_) / sizeof(double)) {
+    fail("truncated: a double array of " + std::to_string(n) + " values does not fit");
+  }
+  std::vector<double> v(n);
+  get_raw(v.data(), n * sizeof(double), "double array");
+  return v;
+}
+
+std::string ByteReader::get_bytes() {
+  const std::uint64_t n = get_u64();
+  if (n > bytes_.size() - pos_) {
+    fail("truncated: a byte string of " + std::to_string(n) + " bytes does not fit");
+  }
+  std::string v(n, '\0');
+  get_raw(v.data(), n, "byte string");
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/learn/adam.h"
@@ -30,7 +31,10 @@ class ByteWriter {
  public:
   void put_u32(std::uint32_t v);
   void put_u64(std::uint64_t v);
-  void put_floats(std::span<const float> v);  // length-prefixed
+  void put_f64(double v);
+  void put_floats(std::span<const float> v);    // length-prefixed
+  void put_doubles(std::span<const double> v);  // length-prefixed
+  void put_bytes(std::string_view v);           // length-prefixed
   void put_mlp(const Mlp& mlp);
   void put_adam(const Adam& adam);
   void put_replay(const ReplayBuffer& replay);
@@ -49,7 +53,10 @@ class ByteReader {
   ByteReader(std::span<const std::uint8_t> bytes, std::string what);
   std::uint32_t get_u32();
   std::uint64_t get_u64();
+  double get_f64();
   std::vector<float> get_floats();
+  std::vector<double> get_doubles();
+  std::string get_bytes();
   // Into existing objects whose shapes must match what was written.
   void get_mlp(Mlp& mlp);
   void get_adam(Adam& adam);

@@ -31,6 +31,8 @@ class RejectCounter {
   // Reasons used across roles: wrong_run, unknown_uav, stale_slot, future_slot, non_finite,
   // out_of_range, duplicate, bad_formation.
   void reject(std::string_view reason) { ++counts_[std::string(reason)]; }
+  // `n` rejections at once (a role's state restored from a snapshot).
+  void add(std::string_view reason, std::uint64_t n) { counts_[std::string(reason)] += n; }
   const std::map<std::string, std::uint64_t>& counts() const { return counts_; }
   std::uint64_t total() const {
     std::uint64_t t = 0;

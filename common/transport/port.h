@@ -8,7 +8,10 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/transport/message.h"
 #include "common/transport/traffic.h"
@@ -56,6 +59,17 @@ class Role {
   virtual bool finished() const = 0;
   // In lockstep, what the role is waiting for ("the action of uav 2"); for stall errors.
   virtual std::string waiting_for() const { return {}; }
+
+  // Snapshots, which spare a restarted role the replay of its whole journal (common/app/
+  // journaled_role.h). A role that can write its whole state between two events says so, and
+  // after each event whether a snapshot is due; restore_state() into a role built as this one
+  // was, instead of start(), gives back the same role.
+  virtual bool saves_state() const { return false; }
+  virtual bool snapshot_due() const { return false; }
+  virtual std::vector<std::uint8_t> save_state() const { return {}; }
+  virtual void restore_state(std::span<const std::uint8_t> /*state*/) {
+    throw std::logic_error(name() + " keeps no snapshots");
+  }
 };
 
 }  // namespace skyweave

@@ -1,6 +1,7 @@
 // The journal a restarted role replays: records read back as written, and a file cut anywhere in
 // its last record (what a kill during write(2) leaves) or with a corrupt last record loses that
-// record only, the writer cutting it off before appending.
+// record only, the writer cutting it off before appending; a journal replaced by one record (a
+// snapshot) holds that record and what follows it, and a replacement cut short leaves the old one.
 #include "common/io/journal.h"
 
 #include <gtest/gtest.h>
@@ -124,6 +125,43 @@ TEST(Journal, AMissingFileIsEmptyAndAForeignFileIsRefusedByName) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("foreign.journal"), std::string::npos) << e.what();
   }
+}
+
+TEST(Journal, AReplacedJournalHoldsItsOneRecordAndWhatFollows) {
+  const auto file = fresh("replaced.journal");
+  JournalWriter w(file);
+  w.append(1, "start");
+  w.append(2, "m1");
+  w.replace(4, "snapshot");
+  EXPECT_EQ(w.bytes_written(), 8U + 9 + 8);
+  w.append(2, "m2");
+  const JournalContents c = read_journal(file);
+  ASSERT_EQ(c.records.size(), 2U);
+  EXPECT_EQ(c.records[0].kind, 4);
+  EXPECT_EQ(c.records[0].payload, "snapshot");
+  EXPECT_EQ(c.records[1].payload, "m2");
+  EXPECT_EQ(c.valid_bytes, std::filesystem::file_size(file));
+  EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+}
+
+TEST(Journal, AReplacementKilledBeforeItsRenameLeavesTheOldJournalWhole) {
+  const auto file = fresh("unreplaced.journal");
+  {
+    JournalWriter w(file);
+    w.append(1, "start");
+    w.append(2, "m1");
+  }
+  const std::string old = bytes_of(file);
+  // What a kill during the replacement leaves: a torn FILE.tmp beside the journal.
+  write_bytes(file.string() + ".tmp", "SKYJRNL1\x05\0\0");
+  ASSERT_EQ(read_journal(file).records.size(), 2U);
+  JournalWriter w(file);
+  EXPECT_EQ(bytes_of(file), old);
+  // The next replacement writes over the stale FILE.tmp.
+  w.replace(4, "s");
+  ASSERT_EQ(read_journal(file).records.size(), 1U);
+  EXPECT_EQ(read_journal(file).records[0].payload, "s");
+  EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
 }
 
 }  // namespace

@@ -65,9 +65,11 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
         testing::run_skyweave("swarm " + kArgs + " --run-id " + run_id + " --out " + run.string());
   });
   // Killed once its journal reaches episode 1, slot 12: mid-episode, after a policy sync and a
-  // checkpoint-free stretch, so the restart has both training and stepping to replay.
+  // checkpoint-free stretch, so the restart has both training and stepping to replay. The BS at
+  // episode 3, slot 12: after its snapshot at the checkpoint ending episode 1 (training episodes
+  // 0 and 1, then an evaluation), so it restores that and replays the journal's tail.
   const fs::path journal = run / "journal" / (file + ".journal");
-  const JournalPosition target{1, 12};
+  const JournalPosition target = role == "bs" ? JournalPosition{3, 12} : JournalPosition{1, 12};
   bool reached = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!reached && std::chrono::steady_clock::now() < deadline) {
@@ -84,7 +86,8 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
       testing::role_processes_with("--journal " + journal.string() + " ");
   if (reached && victims.size() == 1) ::kill(victims.front(), SIGKILL);
   launcher.join();
-  ASSERT_TRUE(reached) << "the journal of " << role << " never reached episode 1, slot 12\n"
+  ASSERT_TRUE(reached) << "the journal of " << role << " never reached episode " << target.episode
+                       << ", slot " << target.slot << "\n"
                        << swarm.output;
   ASSERT_EQ(victims.size(), 1u) << "processes of " << role << " found: " << victims.size();
   ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
@@ -101,9 +104,13 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
   EXPECT_EQ(restart.at("cause"), "killed by signal 9 (SIGKILL)");
   // Killed at or after the target, and before the end of the next episode.
   const int episode = restart.at("episode"), slot = restart.at("slot");
-  EXPECT_TRUE(episode == 1 ? slot >= 12 : episode == 2) << restart.dump();
-  EXPECT_NE(read_file(run / "logs" / (file + ".log")).find("restarted: replayed"),
-            std::string::npos);
+  EXPECT_TRUE(episode == static_cast<int>(target.episode)
+                  ? slot >= static_cast<int>(target.slot)
+                  : episode == static_cast<int>(target.episode) + 1)
+      << restart.dump();
+  const std::string log = read_file(run / "logs" / (file + ".log"));
+  EXPECT_NE(log.find("restarted: replayed"), std::string::npos);
+  EXPECT_EQ(log.find("after its snapshot") != std::string::npos, role == "bs") << log;
   // Nothing of the run is left: no process, no shared-memory file.
   EXPECT_TRUE(testing::role_processes_with("--run-id " + run_id + " ").empty());
   std::set<std::string> left;
