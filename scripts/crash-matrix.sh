@@ -5,7 +5,8 @@
 # episodes.csv, slots.csv, eval.csv, decisions.csv and the final checkpoint byte-identical to
 # `skyweave sim` of the same configuration, with one restart in its summary.json (which says at
 # which episode and slot the role died), and leave no process and no new /dev/shm file behind.
-# One line per run, then a verdict.
+# One line per run (with the restarted process's replay: events, seconds, after a snapshot or
+# from the start), then a verdict.
 #
 #   scripts/crash-matrix.sh [BIN_DIR] [SEED]   (default build/release/bin, seed 1)
 #
@@ -43,7 +44,7 @@ print(s["wall_s"] - s["stepping_s"], s["stepping_s"])' "$work/reference/summary.
 say "uninterrupted swarm: start-up $(printf %.1f "$startup") s, stepping $(printf %.1f "$stepping") s"
 
 failed=0
-printf '%-6s %-8s %-12s %-9s %-10s %s\n' role kill_s killed_at restarts identical wall_s
+printf '%-6s %-8s %-12s %-9s %-10s %-7s %s\n' role kill_s killed_at restarts identical wall_s replay
 for role in env bs "uav 1"; do
   file=${role// /-}
   for k in 1 2 3; do
@@ -74,8 +75,11 @@ print(at, len(r))' "$run/summary.json" 2>/dev/null || echo "- 0")
     left=$(comm -13 <(echo "$shm_before") <(ls /dev/shm | sort) | wc -l)
     procs=$(pgrep -f -- "--run-id $run_id" | wc -l || true)
     ((left == 0 && procs == 0)) || identical="$identical(left: $left shm, $procs proc)"
-    printf '%-6s %-8s %-12s %-9s %-10s %s\n' "$file" "$kill_s" "$killed_at" "$restarts" \
-      "$identical" "$wall"
+    # The restarted process's replay, from its log: events, seconds, and whether after a snapshot.
+    replay=$(sed -nE 's/.*restarted: replayed ([0-9]+) journaled events( after its snapshot)? in ([0-9.]+) s.*/\1 in \3 s\2/p' \
+      "$run/logs/$file.log" | tail -1)
+    printf '%-6s %-8s %-12s %-9s %-10s %-7s %s\n' "$file" "$kill_s" "$killed_at" "$restarts" \
+      "$identical" "$wall" "${replay:--}"
     [[ $identical == yes && $restarts == 1 ]] || failed=1
   done
 done
