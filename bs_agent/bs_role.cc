@@ -38,9 +38,11 @@ void BsRole::publish_policies(Port& out) {
 void BsRole::on_message(const Message& m, Port& out) {
   snapshot_due_ = false;
   if (finished_) return;
-  if (const auto* s = std::get_if<msg::SlotStart>(&m)) return on_slot(*s, out);
-  if (const auto* s = std::get_if<msg::Status>(&m)) return on_status(*s, out);
-  if (const auto* e = std::get_if<msg::Experience>(&m)) return on_experience(*e, out);
+  const std::uint64_t rejected = rejects_.total();
+  if (const auto* s = std::get_if<msg::SlotStart>(&m)) on_slot(*s, out);
+  if (const auto* s = std::get_if<msg::Status>(&m)) on_status(*s, out);
+  if (const auto* e = std::get_if<msg::Experience>(&m)) on_experience(*e, out);
+  if (rejects_.total() == rejected) ++progress_;
 }
 
 void BsRole::on_experience(const msg::Experience& e, Port& out) {

@@ -54,6 +54,7 @@ class BsRole final : public Role {
   void on_deadline(TimeNs now, Port& out) override;
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
+  std::uint64_t progress() const override { return progress_; }
 
   bool saves_state() const override { return trainer_.has_value(); }
   bool snapshot_due() const override { return snapshot_due_ && trainer_ && trainer_->idle(); }
@@ -96,7 +97,8 @@ class BsRole final : public Role {
   CheckpointSink sink_;
   bool run_ended_ = false;
   bool finished_ = false;
-  bool snapshot_due_ = false;  // the last event ended a checkpoint's episode
+  bool snapshot_due_ = false;   // the last event ended a checkpoint's episode
+  std::uint64_t progress_ = 0;  // samples handled and not rejected (not in the snapshot)
 };
 
 }  // namespace skyweave

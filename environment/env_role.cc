@@ -94,8 +94,10 @@ void EnvRole::publish_observations(bool done, Port& out) {
 
 void EnvRole::on_message(const Message& m, Port& out) {
   if (finished_) return;
+  const std::uint64_t rejected = rejects_.total();
   if (const auto* a = std::get_if<msg::UavAction>(&m)) on_action(*a, out);
   if (const auto* f = std::get_if<msg::FormationUpdate>(&m)) on_formation(*f, out);
+  if (rejects_.total() == rejected) ++progress_;
 }
 
 void EnvRole::on_action(const msg::UavAction& a, Port& out) {

@@ -42,6 +42,7 @@ class EnvRole final : public Role {
   void on_deadline(TimeNs now, Port& out) override;
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
+  std::uint64_t progress() const override { return progress_; }
 
   const RejectCounter& rejects() const { return rejects_; }
 
@@ -91,6 +92,7 @@ class EnvRole final : public Role {
   std::uint32_t metrics_seq_ = 0;  // Metrics.seq of the last rows or episode sample
   RejectCounter rejects_;
   bool finished_ = false;
+  std::uint64_t progress_ = 0;  // samples handled and not rejected
 };
 
 }  // namespace skyweave

@@ -37,16 +37,18 @@ void run_collect(const Config& config, const CollectOptions& o) {
   write_run_file(run, config,
                  RunRecord{"collect", o.run_id, o.episodes, "",
                            RunDds{config.dds.domain, config.dds.discovery, o.dds_profile}});
-  Collector collector(config, run, CollectorOptions{"swarm", o.episodes, true});
+  Collector collector(config, run, CollectorOptions{"swarm", o.episodes, true, -1, o.run_id});
   InterruptFlag interrupt;
   DdsOptions dds = launcher_dds_options(config, o.run_id, o.dds_profile, o.discovery_timeout_s);
   dds.watchdog = [&]() -> std::optional<std::string> {
     if (interrupt.requested()) return "interrupted by " + signal_name(interrupt.signal_number());
     return std::nullopt;
   };
+  TransportStats stats;  // its foreign samples go into the summary
   try {
-    run_role_over_dds(collector, dds);
+    run_role_over_dds(collector, dds, &stats);
   } catch (const std::exception& e) {
+    collector.add_foreign(stats);
     const std::string error = std::string("collect stopped: ") + e.what();
     collector.write_summary(true, error);
     if (interrupt.requested()) {
@@ -56,6 +58,7 @@ void run_collect(const Config& config, const CollectOptions& o) {
     }
     throw;
   }
+  collector.add_foreign(stats);
   collector.write_summary();
   state.complete();
 }

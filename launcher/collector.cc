@@ -17,7 +17,8 @@ Collector::Collector(const Config& config, RunDirectory& run, CollectorOptions o
       options_(std::move(options)),
       episodes_csv_(prepare(run, "episodes.csv", episodes_csv_header(config.scenario.uavs.count),
                             options_.resumed_after)),
-      slots_csv_(prepare(run, "slots.csv", slots_csv_header(), options_.resumed_after)) {
+      slots_csv_(prepare(run, "slots.csv", slots_csv_header(), options_.resumed_after)),
+      rules_(sample_rules(config, options_.run_id)) {
   if (options_.resumed_after < 0) {
     run_.write_file("config.yaml", to_yaml(config_));
   } else {
@@ -55,6 +56,13 @@ std::filesystem::path Collector::prepare(RunDirectory& run, const std::string& n
 void Collector::on_message(const Message& m, Port&) {
   const auto* metrics = std::get_if<msg::Metrics>(&m);
   if (!metrics || finished_) return;
+  // Validated like every sample from another process; the final figures only from a role of the
+  // run (the rows only from the env, validate.h).
+  if (const Rejection why = validate(*metrics, rules_)) return rejects_.reject(*why);
+  if (std::find(sources_.begin(), sources_.end(), metrics->source().to_string()) ==
+      sources_.end()) {
+    return rejects_.reject("wrong_source");
+  }
   if (metrics->kind() != msg::MetricsKind::FINAL) {
     std::uint32_t& last = last_seq_[metrics->source().to_string()];
     if (metrics->seq() <= last) {
@@ -62,7 +70,10 @@ void Collector::on_message(const Message& m, Port&) {
       return;
     }
     last = metrics->seq();
+  } else if (finals_.count(metrics->source().to_string())) {
+    return;
   }
+  ++progress_count_;
   switch (metrics->kind()) {
     case msg::MetricsKind::SLOT:
       return on_slot_rows(*metrics);
@@ -154,6 +165,13 @@ void Collector::on_final(const msg::Metrics& m) {
   }
 }
 
+void Collector::add_foreign(const TransportStats& stats) {
+  for (int k = 0; k < kTopicCount; ++k) {
+    const std::uint64_t n = stats.topics[k].foreign_samples;
+    if (n > 0) own_foreign_[topic_name(static_cast<Topic>(k))] += n;
+  }
+}
+
 std::string Collector::waiting_for() const {
   std::string missing;
   for (const auto& s : sources_) {
@@ -167,6 +185,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
   RunSummary summary;
   summary.restarts = restarts;
   if (duplicates_ > 0) summary.rejected["duplicate"] += duplicates_;
+  for (const auto& [reason, n] : rejects_.counts()) summary.rejected[reason] += n;
   summary.mode = options_.mode;
   summary.clock = config_.clock.mode == ClockMode::kLockstep ? "lockstep" : "realtime";
   summary.uavs = config_.scenario.uavs.count;
@@ -186,11 +205,19 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
     if (auto p = percentiles(values))
       summary.hop_latency_us[name.substr(kHopLatencyPrefix.size())] = *p;
   }
-  constexpr std::string_view kRejected = "rejected.", kTopic = "topic.";
+  constexpr std::string_view kRejected = "rejected.", kTopic = "topic.", kForeign = "foreign.";
+  for (const auto& [topic, n] : own_foreign_) {
+    summary.foreign_samples[topic] += n;
+    summary.rejected["foreign_writer"] += n;
+  }
   double cpu_us = 0, stepped = 0;
   for (const auto& [source, counters] : counters_) {
     for (const auto& [name, value] : counters) {
       if (name.starts_with(kRejected)) summary.rejected[name.substr(kRejected.size())] += value;
+      if (name.starts_with(kForeign)) {
+        summary.foreign_samples[name.substr(kForeign.size())] += value;
+        summary.rejected["foreign_writer"] += value;
+      }
       if (name == "rss_kb") summary.rss_mb_max = std::max(summary.rss_mb_max, value / 1024.0);
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
       if (name == "maddpg_updates") summary.maddpg_updates += value;

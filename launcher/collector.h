@@ -15,6 +15,8 @@
 #include "common/io/config.h"
 #include "common/io/run_directory.h"
 #include "common/io/summary.h"
+#include "common/protocol/validate.h"
+#include "common/transport/dds/transport_stats.h"
 #include "common/transport/port.h"
 #include "launcher/progress.h"
 
@@ -27,6 +29,7 @@ struct CollectorOptions {
   // A resumed run (`--resume`): the training episodes already done. The run directory's files are
   // kept up to them and continued (0: written afresh, config.yaml kept); -1 = a new run.
   int resumed_after = -1;
+  std::string run_id = "sim";  // the run id every metrics sample must carry
 };
 
 class Collector final : public Role {
@@ -41,11 +44,14 @@ class Collector final : public Role {
   void on_message(const Message& m, Port& out) override;
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
+  std::uint64_t progress() const override { return progress_count_; }
 
   // The counters of every FINAL sample, by source ("env" -> "rejected.stale_slot" -> 3).
   const std::map<std::string, std::map<std::string, std::uint64_t>>& counters() const {
     return counters_;
   }
+  // The foreign samples the launcher's own transport dropped (TransportStats), for the summary.
+  void add_foreign(const TransportStats& stats);
   // Called by the runner once every role finished: writes summary.json.
   // `error`: the run failed; the summary covers the episodes it finished.
   void write_summary(bool keep_slot_latency = true,
@@ -89,6 +95,10 @@ class Collector final : public Role {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();  // wall_s
   double rss_mb_max_ = 0.0;
   bool finished_ = false;
+  SampleRules rules_;
+  RejectCounter rejects_;  // metrics samples refused (validate.h), for summary.json
+  std::map<std::string, std::uint64_t> own_foreign_;  // by topic: add_foreign
+  std::uint64_t progress_count_ = 0;                  // samples that went into a file
 };
 
 }  // namespace skyweave

@@ -137,7 +137,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
                    : std::string());
   Collector collector(config, run,
                       CollectorOptions{"swarm", options.episodes, true,
-                                       resume ? options.start.train_episodes : -1});
+                                       resume ? options.start.train_episodes : -1, run_id});
   const std::string config_path = (run.path() / "config.yaml").string();
   std::filesystem::create_directories(run.path() / "logs");
   // The journals of an earlier launch of this directory (a resumed run) belong to processes that
@@ -212,6 +212,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
           : Supervisor::FailureHandler(),
       std::chrono::milliseconds(std::llround(options.restart_delay_s * 1000.0)));
   std::string failure;
+  TransportStats launcher_stats;  // its foreign samples go into the summary
   try {
     supervisor.start();
     DdsOptions dds =
@@ -222,7 +223,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
       if (interrupt.requested()) return "interrupted by " + signal_name(interrupt.signal_number());
       return supervisor.poll();
     };
-    run_role_over_dds(collector, dds);
+    run_role_over_dds(collector, dds, &launcher_stats);
     // Every role sent its final metrics: the children exit on their own.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (!supervisor.all_exited_ok() && std::chrono::steady_clock::now() < deadline) {
@@ -236,6 +237,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   }
   supervisor.stop_all();
   remove_stale_fastdds_shm();
+  collector.add_foreign(launcher_stats);
   if (!failure.empty()) {
     const std::string error =
         "swarm stopped: " + failure + " (logs in " + (run.path() / "logs").string() + ")";

@@ -59,6 +59,12 @@ bool UavRole::wants(const Message& m) const {
 
 void UavRole::on_message(const Message& m, Port& out) {
   if (finished_) return;
+  const std::uint64_t rejected = rejects_.total();
+  dispatch(m, out);
+  if (rejects_.total() == rejected) ++progress_;
+}
+
+void UavRole::dispatch(const Message& m, Port& out) {
   if (const auto* o = std::get_if<msg::Observation>(&m)) return on_observation(*o, out);
   if (const auto* f = std::get_if<msg::FormationUpdate>(&m)) return on_formation(*f);
   if (const auto* p = std::get_if<msg::Policy>(&m)) return on_policy(*p, out);

@@ -51,8 +51,10 @@ class UavRole final : public Role {
   bool wants(const Message& m) const override;
   bool finished() const override { return finished_; }
   std::string waiting_for() const override;
+  std::uint64_t progress() const override { return progress_; }
 
  private:
+  void dispatch(const Message& m, Port& out);
   // The observation being acted on, while the policy or peer proposals are awaited.
   struct Pending {
     SlotId slot;
@@ -102,6 +104,7 @@ class UavRole final : public Role {
   RejectCounter rejects_;
   bool run_ended_ = false;
   bool finished_ = false;
+  std::uint64_t progress_ = 0;  // samples handled and not rejected
 
   // Learning state.
   EpisodeSchedule schedule_;

@@ -69,6 +69,7 @@ class JournaledRole final : public Role {
   void on_deadline(TimeNs now, Port& out) override;
   bool finished() const override { return role_.finished(); }
   std::string waiting_for() const override { return role_.waiting_for(); }
+  std::uint64_t progress() const override { return role_.progress(); }
 
   // Whether the journal has events: this process continues one that died.
   bool restarting() const { return !existing_.records.empty(); }

@@ -50,6 +50,7 @@ class LoggedRole : public Role {
   void on_deadline(TimeNs now, Port& out) override { role_.on_deadline(now, out); }
   bool finished() const override { return role_.finished(); }
   std::string waiting_for() const override { return role_.waiting_for(); }
+  std::uint64_t progress() const override { return role_.progress(); }
 
  private:
   Role& role_;

@@ -71,6 +71,8 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["rss_mb_max"] = run.rss_mb_max;
   j["rejected"] = nlohmann::json::object();
   for (const auto& [reason, n] : run.rejected) j["rejected"][reason] = n;
+  j["foreign_samples"] = nlohmann::json::object();
+  for (const auto& [topic, n] : run.foreign_samples) j["foreign_samples"][topic] = n;
   j["formations_on_stale_reports"] = run.formations_on_stale_reports;
   j["maddpg_updates"] = run.maddpg_updates;
   j["transitions_skipped"] = run.transitions_skipped;

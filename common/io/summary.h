@@ -48,6 +48,9 @@ struct RunSummary {
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> topics;
   // Rejected samples by reason, summed over the processes.
   std::map<std::string, std::uint64_t> rejected;
+  // Samples from participants that may not write them, per topic, over every process of the run
+  // (also in `rejected` as foreign_writer).
+  std::map<std::string, std::uint64_t> foreign_samples;
   std::uint64_t formations_on_stale_reports = 0;
   // Learning runs: the BS's MADDPG updates, the slots it left out of training (realtime: a UAV's
   // action not applied) and, per training action, how many training slots the UAV's policy lagged

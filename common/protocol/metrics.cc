@@ -37,6 +37,7 @@ void add_traffic(msg::Metrics& m, const Traffic& traffic) {
     if (!f.hop_latency_us.empty()) {
       add_sample(m, std::string(kHopLatencyPrefix) + topic, f.hop_latency_us);
     }
+    if (f.foreign_samples > 0) add_counter(m, "foreign." + topic, f.foreign_samples);
     if (f.messages_written == 0) continue;
     add_counter(m, "topic." + topic + ".messages", f.messages_written);
     add_counter(m, "topic." + topic + ".bytes", f.bytes_written);

@@ -122,4 +122,70 @@ Rejection slot_order(SlotId id, SlotId expected) {
   return std::nullopt;
 }
 
+namespace {
+
+template <class Sequence>
+bool all_finite_doubles(const Sequence& values) {
+  for (const double v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+Rejection validate_row(const msg::SlotRow& row, const SampleRules& r) {
+  const Scenario& sc = *r.scenario;
+  if (!known_uav(row.uav(), r)) return "unknown_uav";
+  if (!all_finite(row.x(), row.y(), row.energy_j(), row.battery_j(), row.reward(), row.cost_c(),
+                  row.balance_b()) ||
+      !all_finite(row.actor_ax(), row.actor_ay(), row.bo_ax(), row.bo_ay(), row.q_actor(),
+                  row.q_bo())) {
+    return "non_finite";
+  }
+  if (static_cast<int>(row.slot()) >= sc.episode_slots || row.next_hop() > sc.uavs.count ||
+      row.next_hop() == row.uav() || row.buffer_bits() < 0 ||
+      row.buffer_bits() > sc.uavs.buffer_bits || row.sensed_bits() < 0 || row.sent_bits() < 0 ||
+      row.energy_j() < 0 || row.action_src() > static_cast<int>(msg::ActionSource::HOVER)) {
+    return "out_of_range";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Rejection validate(const msg::Metrics& m, const SampleRules& r) {
+  const Scenario& sc = *r.scenario;
+  if (m.run_id() != r.run_id) return "wrong_run";
+  const auto kind = m.kind();
+  if (static_cast<int>(kind) > msg::MetricsKind::EVAL_SLOT) return "out_of_range";
+  if (kind != msg::MetricsKind::FINAL && m.source() != "env") return "wrong_source";
+  if (kind == msg::MetricsKind::SLOT || kind == msg::MetricsKind::EVAL_SLOT) {
+    // Every UAV's row of each slot, in id order: rows of whole slots only.
+    const std::size_t n = static_cast<std::size_t>(sc.uavs.count);
+    if (m.rows().empty() || m.rows().size() % n != 0) return "out_of_range";
+    for (std::size_t k = 0; k < m.rows().size(); ++k) {
+      const msg::SlotRow& row = m.rows()[k];
+      if (const Rejection why = validate_row(row, r)) return why;
+      if (row.uav() != k % n + 1 || row.slot() != m.slot() + k / n) return "out_of_range";
+    }
+  }
+  if (kind == msg::MetricsKind::EPISODE || kind == msg::MetricsKind::EVAL_EPISODE) {
+    const msg::EpisodeRow& e = m.episode_row();
+    if (!all_finite(e.energy_j()) || !all_finite_doubles(e.reward_uav())) return "non_finite";
+    if (static_cast<int>(e.reward_uav().size()) != sc.uavs.count || e.sensed_bits() < 0 ||
+        e.delivered_bits() < 0 || e.remaining_bits() < 0 || e.max_buffer_bits() < 0 ||
+        e.energy_j() < 0 || e.completion_slot() < -1 ||
+        e.completion_slot() > static_cast<std::int32_t>(sc.episode_slots) || e.slots() == 0 ||
+        static_cast<int>(e.slots()) > sc.episode_slots ||
+        static_cast<int>(e.outage_slots()) > sc.episode_slots * sc.uavs.count) {
+      return "out_of_range";
+    }
+  }
+  if (kind == msg::MetricsKind::FINAL) {
+    for (const auto& s : m.samples()) {
+      if (!all_finite_doubles(s.values())) return "non_finite";
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace skyweave

@@ -6,7 +6,7 @@
 // duplicate) depends on what the receiving role has seen and is checked there, after this: what
 // is wrong with a sample is counted as such whenever it arrives.
 //
-// Reasons: wrong_run, unknown_uav, non_finite, out_of_range, bad_formation.
+// Reasons: wrong_run, unknown_uav, non_finite, out_of_range, bad_formation, wrong_source.
 #pragma once
 
 #include <optional>
@@ -47,6 +47,12 @@ Rejection validate(const msg::Experience& e, const SampleRules& r);
 // A formation for the run's N and K (formation_msg.h read_formation); `checked` receives it.
 Rejection validate(const msg::FormationUpdate& f, const SampleRules& r,
                    Formation* checked = nullptr);
+
+// Rows and figures for the run's files (the launcher's collector): a known kind; row kinds (SLOT,
+// EPISODE, EVAL_*) only from the env; every UAV's row of whole slots within an episode, ids,
+// hops and values in range and finite; an episode row with one reward per UAV; FINAL samples
+// finite.
+Rejection validate(const msg::Metrics& m, const SampleRules& r);
 
 // Where `id` stands against the slot `expected` next: stale_slot before it, future_slot after.
 Rejection slot_order(SlotId id, SlotId expected);

@@ -59,6 +59,10 @@ class Role {
   virtual bool finished() const = 0;
   // In lockstep, what the role is waiting for ("the action of uav 2"); for stall errors.
   virtual std::string waiting_for() const { return {}; }
+  // A count that grows whenever a sample moved the role on (one it used, not one it rejected).
+  // The lockstep stall watchdog restarts only then, so that samples the role cannot use (a flood
+  // of stale or malformed ones) do not hide a stall. 0, a role that does not count: every sample.
+  virtual std::uint64_t progress() const { return 0; }
 
   // Snapshots, which spare a restarted role the replay of its whole journal (common/app/
   // journaled_role.h). A role that can write its whole state between two events says so, and

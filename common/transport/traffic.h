@@ -18,6 +18,8 @@ struct TopicFigures {
   std::uint64_t messages_written = 0;
   std::uint64_t bytes_written = 0;     // serialized size on the wire
   std::vector<double> hop_latency_us;  // of the samples read, as far as the transport keeps them
+  // Samples of participants that may not write them, dropped unseen (writer_binding.h).
+  std::uint64_t foreign_samples = 0;
 };
 
 struct Traffic {

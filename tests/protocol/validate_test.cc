@@ -162,5 +162,76 @@ TEST(Validate, SlotOrder) {
   EXPECT_EQ(slot_order({2, 0}, {1, 4}), "future_slot");
 }
 
+msg::Metrics slot_rows(std::uint32_t first_slot, int slots, int uavs) {
+  msg::Metrics m;
+  m.run_id() = "r";
+  m.source() = "env";
+  m.kind(msg::MetricsKind::SLOT);
+  m.slot(first_slot);
+  for (int k = 0; k < slots; ++k) {
+    for (int i = 1; i <= uavs; ++i) {
+      msg::SlotRow row;
+      row.slot(first_slot + static_cast<std::uint32_t>(k));
+      row.uav(static_cast<std::uint16_t>(i));
+      m.rows().push_back(row);
+    }
+  }
+  return m;
+}
+
+TEST(Validate, MetricsRowsOfWholeSlotsFromTheEnvOnly) {
+  const Config c = parse_config("uavs:\n  count: 2\nepisode:\n  slots: 10\n", "t.yaml");
+  const SampleRules r = sample_rules(c, "r");
+  const msg::Metrics rows = slot_rows(3, 2, 2);
+  EXPECT_EQ(validate(rows, r), std::nullopt);
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.run_id() = "x"; }), "wrong_run");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.source() = "uav 1"; }), "wrong_source");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows().pop_back(); }), "out_of_range");  // half a slot
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows().clear(); }), "out_of_range");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[1].uav(1); }), "out_of_range");  // order
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[3].slot(9); }), "out_of_range");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[0].uav(3); }), "unknown_uav");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[2].reward(kNan); }), "non_finite");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[2].next_hop(3); }), "out_of_range");
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[0].next_hop(1); }), "out_of_range");  // itself
+  EXPECT_EQ(with(rows, r, [](auto& m) { m.rows()[0].sent_bits(-1); }), "out_of_range");
+  // Slot 9 is the episode's last; 10 does not exist.
+  EXPECT_EQ(validate(slot_rows(9, 1, 2), r), std::nullopt);
+  EXPECT_EQ(validate(slot_rows(10, 1, 2), r), "out_of_range");
+}
+
+TEST(Validate, MetricsEpisodeRowsAndFinalFigures) {
+  const Config c = parse_config("uavs:\n  count: 2\nepisode:\n  slots: 10\n", "t.yaml");
+  const SampleRules r = sample_rules(c, "r");
+  msg::Metrics e;
+  e.run_id() = "r";
+  e.source() = "env";
+  e.kind(msg::MetricsKind::EPISODE);
+  e.episode_row().reward_uav() = {1.0, 2.0};
+  e.episode_row().slots(10);
+  e.episode_row().completion_slot(-1);
+  EXPECT_EQ(validate(e, r), std::nullopt);
+  EXPECT_EQ(with(e, r, [](auto& m) { m.episode_row().reward_uav().push_back(0.0); }),
+            "out_of_range");
+  EXPECT_EQ(with(e, r, [](auto& m) { m.episode_row().reward_uav()[1] = kNan; }), "non_finite");
+  EXPECT_EQ(with(e, r, [](auto& m) { m.episode_row().slots(11); }), "out_of_range");
+  EXPECT_EQ(with(e, r, [](auto& m) { m.episode_row().slots(0); }), "out_of_range");
+  EXPECT_EQ(with(e, r, [](auto& m) { m.episode_row().completion_slot(-2); }), "out_of_range");
+  EXPECT_EQ(with(e, r, [](auto& m) { m.episode_row().delivered_bits(-5); }), "out_of_range");
+  EXPECT_EQ(with(e, r, [](auto& m) { m.source() = "bs"; }), "wrong_source");
+  msg::Metrics final;
+  final.run_id() = "r";
+  final.source() = "uav 2";
+  final.kind(msg::MetricsKind::FINAL);
+  msg::Sample s;
+  s.name() = "planner_us";
+  s.values({1.0, 2.0});
+  final.samples().push_back(s);
+  EXPECT_EQ(validate(final, r), std::nullopt);  // any role's final figures
+  EXPECT_EQ(with(final, r, [](auto& m) { m.samples()[0].values()[1] = kNan; }), "non_finite");
+  EXPECT_EQ(with(final, r, [](auto& m) { m.kind(static_cast<msg::MetricsKind>(9)); }),
+            "out_of_range");
+}
+
 }  // namespace
 }  // namespace skyweave

@@ -137,7 +137,11 @@ TEST(Swarm, RealtimeWithReportLatencyMeasuresReportAge) {
       << summary.dump();
 }
 
-TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {
+// A participant of the run's domain that is none of its processes: its malformed samples and its
+// plausible forgeries (UAV 1's action and status, the BS's formation, the env's observation for
+// the next slot and its metrics, final figures included) are all dropped as foreign by whoever
+// reads them, and counted by topic; the run ends as the sim does.
+TEST(Swarm, ForeignSamplesAreDroppedCountedByTopicAndChangeNothing) {
   const fs::path dir = scratch("swarm-rogue");
   const int domain = 150 + ::getpid() % 50;
   const std::string run_id = "rogue-test-" + std::to_string(::getpid());
@@ -170,12 +174,22 @@ TEST(Swarm, RogueSamplesAreRejectedByReasonAndChangeNothing) {
   rogue.join();
   ASSERT_EQ(swarm.exit_code, 0) << swarm.output;
   expect_same_csvs(dir / "clean", dir / "swarm");
-  const auto rejected =
-      nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"))["rejected"];
-  EXPECT_EQ(rejected.value("unknown_uav", 0), 1) << rejected.dump() << rogue_out;
-  EXPECT_EQ(rejected.value("non_finite", 0), 1) << rejected.dump();
-  EXPECT_EQ(rejected.value("wrong_run", 0), 1) << rejected.dump();
-  EXPECT_EQ(rejected.value("future_slot", 0), 1) << rejected.dump();
+  const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
+  const auto& rejected = summary["rejected"];
+  const auto& foreign = summary["foreign_samples"];
+  // The env reads the 5 actions (4 malformed, 1 forged) and the formation, the BS the status,
+  // UAV 1 the observation, the launcher the 3 metrics samples and the rogue's ready; the UAVs
+  // that route report delays read the formation too.
+  EXPECT_EQ(foreign.value("skyweave/action", 0), 5) << summary.dump(2) << rogue_out;
+  EXPECT_EQ(foreign.value("skyweave/status", 0), 1) << foreign.dump();
+  EXPECT_EQ(foreign.value("skyweave/observation", 0), 1) << foreign.dump();
+  EXPECT_EQ(foreign.value("skyweave/metrics", 0), 3) << foreign.dump();
+  EXPECT_GE(foreign.value("skyweave/formation", 0), 1) << foreign.dump();
+  int total = 0;
+  for (const auto& [topic, n] : foreign.items()) total += n.get<int>();
+  EXPECT_EQ(rejected.value("foreign_writer", 0), total) << rejected.dump();
+  // Nothing of the rogue reached a role: no other rejection.
+  EXPECT_EQ(rejected.size(), 1u) << rejected.dump();
 }
 
 TEST(Swarm, RunJsonAndTheLogsNameDomainDiscoveryProfileAndBuild) {

@@ -1,8 +1,11 @@
-// skyweave_rogue: a process that joins a running swarm's domain and publishes bad samples, for the
-// rogue test (docs/protocol.md: every sample is validated, rejected by reason, never applied). At
-// the slot `--at-slot` of episode 0 it publishes, for that slot: an action for a UAV id that does
-// not exist, a NaN action for UAV 1, an action with a wrong run id, and an action for a slot far
-// in the future; then it leaves.
+// skyweave_rogue: a process that joins a running swarm's domain and publishes bad and forged
+// samples, for the rogue test (docs/protocol.md "Writers": a participant that is not the one
+// holding a role writes nothing the run uses). At the slot `--at-slot` of episode 0 it publishes,
+// for that slot: an action for a UAV id that does not exist, a NaN action for UAV 1, an action
+// with a wrong run id and one for a slot far in the future; then plausible forgeries, each as the
+// real writer would send it: UAV 1's action and status, the BS's formation, the env's
+// observation of UAV 1 for the next slot, and the env's metrics (slot rows, an episode row and
+// the final figures, whose arrival would end the run); then it leaves.
 #include <cmath>
 #include <limits>
 
@@ -34,10 +37,61 @@ class Rogue final : public Role {
     out.publish(action(1, s->slot(), nan, run_id_));
     out.publish(action(2, s->slot(), 0.1, run_id_ + "-other"));
     out.publish(action(3, s->slot() + 50, 0.1, run_id_));
+    forge(s->slot(), out);
     done_ = true;
   }
 
  private:
+  void forge(std::uint32_t slot, Port& out) {
+    out.publish(action(1, slot, 0.5, run_id_));
+    msg::Status status;
+    status.run_id() = run_id_;
+    status.slot(slot);
+    status.uav(1);
+    status.x(100.0);
+    status.y(100.0);
+    status.alive(true);
+    out.publish(status);
+    msg::FormationUpdate formation;
+    formation.run_id() = run_id_;
+    formation.slot(slot);
+    formation.next_hop() = std::vector<std::uint16_t>(uavs_, 0);
+    formation.channels() = std::vector<std::uint32_t>(uavs_, 0);
+    out.publish(formation);
+    msg::Observation observation;
+    observation.run_id() = run_id_;
+    observation.slot(slot + 1);
+    observation.uav(1);
+    observation.x(100.0);
+    observation.y(100.0);
+    observation.battery_j(1000.0);
+    observation.alive(true);
+    out.publish(observation);
+    msg::Metrics rows = metrics(msg::MetricsKind::SLOT, slot);
+    for (int i = 1; i <= uavs_; ++i) {
+      msg::SlotRow row;
+      row.slot(slot);
+      row.uav(static_cast<std::uint16_t>(i));
+      rows.rows().push_back(row);
+    }
+    out.publish(rows);
+    msg::Metrics episode = metrics(msg::MetricsKind::EPISODE, slot);
+    episode.episode_row().reward_uav() = std::vector<double>(uavs_, 1.0);
+    episode.episode_row().slots(slot + 1);
+    out.publish(episode);
+    out.publish(metrics(msg::MetricsKind::FINAL, slot));
+  }
+
+  msg::Metrics metrics(msg::MetricsKind kind, std::uint32_t slot) {
+    msg::Metrics m;
+    m.run_id() = run_id_;
+    m.source() = "env";
+    m.kind(kind);
+    m.slot(slot);
+    m.seq(1000 + slot);
+    return m;
+  }
+
   msg::UavAction action(std::uint16_t uav, std::uint32_t slot, double ax, const std::string& run) {
     msg::UavAction a;
     a.run_id() = run;
@@ -73,14 +127,20 @@ int main(int argc, char** argv) {
     DdsOptions options;
     options.run_id = args.run_id;
     options.self = "rogue";
-    // Only the env, the launcher (the run's ready hub, topology.h) and the rogue: the rogue waits
-    // for the env's endpoints and the launcher's go, not for the whole run's topology (the run
-    // does not wait for the rogue either; it must just be in the domain by --at-slot).
+    // The rogue and the readers of what it writes: the env, the BS, UAV 1 and the launcher (the
+    // run's ready hub, topology.h). The rogue waits for their endpoints and the launcher's go,
+    // not for the whole run's topology (the run does not wait for the rogue either; it must just
+    // be in the domain by --at-slot).
     const TopicSet ready = topic_bit(Topic::kReady);
-    options.topology = {
-        {"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
-        {"launcher", ready, ready},
-        {"rogue", topic_bit(Topic::kAction) | ready, topic_bit(Topic::kSlot) | ready}};
+    const TopicSet forged = topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) |
+                            topic_bit(Topic::kFormation) | topic_bit(Topic::kObservation) |
+                            topic_bit(Topic::kMetrics);
+    options.topology = {{"env", topic_bit(Topic::kSlot) | ready,
+                         topic_bit(Topic::kAction) | topic_bit(Topic::kFormation) | ready},
+                        {"bs", ready, topic_bit(Topic::kStatus) | ready},
+                        {"uav 1", ready, topic_bit(Topic::kObservation) | ready, 1},
+                        {"launcher", ready, topic_bit(Topic::kMetrics) | ready},
+                        {"rogue", forged | ready, topic_bit(Topic::kSlot) | ready}};
     options.dds = config.dds;
     options.discovery_timeout_s = args.discovery_timeout_s;
     run_role_over_dds(rogue, options);

@@ -172,5 +172,38 @@ TEST(Dispatcher, TheStallClockStartsWithTheRunAndMovesWithEverySample) {
   EXPECT_GE(d.last_message(), sent);
 }
 
+// A role that counts its progress: slot samples of episode 0 move it on, others it rejects.
+class CountingRole final : public Role {
+ public:
+  std::string name() const override { return "counting"; }
+  TopicSet subscriptions() const override { return topic_bit(Topic::kSlot); }
+  void start(Port&) override {}
+  void on_message(const Message& m, Port&) override {
+    if (std::get<msg::SlotStart>(m).episode() == 0) ++progress_;
+  }
+  bool finished() const override { return false; }
+  std::uint64_t progress() const override { return progress_; }
+
+ private:
+  std::uint64_t progress_ = 0;
+};
+
+TEST(Dispatcher, TheStallClockMovesOnlyWithSamplesThatMoveTheRoleOn) {
+  CountingRole role;
+  NullPort port;
+  TransportStats stats;
+  Dispatcher d(role, port, stats);
+  d.go_live();
+  d.deliver(slot(0, 0));  // progress 1: a counting role from here on
+  const auto moved = d.last_message();
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int k = 0; k < 50; ++k) d.deliver(slot(1, k));  // a flood the role rejects
+  EXPECT_EQ(d.last_message(), moved);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto sent = SteadyClock::now();
+  d.deliver(slot(0, 1));
+  EXPECT_GE(d.last_message(), sent);
+}
+
 }  // namespace
 }  // namespace skyweave

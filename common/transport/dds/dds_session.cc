@@ -1,5 +1,6 @@
 #include "common/transport/dds/dds_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -17,6 +18,7 @@
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -42,13 +44,13 @@ constexpr std::size_t kLatencySample = 4096;
 
 class ReaderListener : public fdds::DataReaderListener {
  public:
-  ReaderListener(Topic kind, TakeFn take, DdsSession::SampleHandler handler)
+  ReaderListener(Topic kind, TakeFn take, DdsSession::SampleFromHandler handler)
       : take_(take),
         handler_(std::move(handler)),
         latencies_(kLatencySample, static_cast<std::uint64_t>(kind)),
-        on_sample_([this](Message&& m, std::int64_t source_ns) {
+        on_sample_([this](Message&& m, std::int64_t source_ns, const ParticipantKey& writer) {
           record(source_ns);
-          handler_(std::move(m));
+          handler_(std::move(m), writer);
         }) {}
   void on_data_available(fdds::DataReader* reader) override { take_(reader, on_sample_); }
 
@@ -67,7 +69,7 @@ class ReaderListener : public fdds::DataReaderListener {
   }
 
   TakeFn take_;
-  DdsSession::SampleHandler handler_;
+  DdsSession::SampleFromHandler handler_;
   mutable std::mutex mutex_;
   Reservoir latencies_;
   SampleFn on_sample_;
@@ -86,10 +88,29 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
     if (info.status == Info::DISCOVERED_PARTICIPANT ||
         info.status == Info::CHANGED_QOS_PARTICIPANT) {
       const auto& bytes = data.m_userData.data_vec();
-      user_data_[data.m_guid.guidPrefix] = std::string(bytes.begin(), bytes.end());
+      std::string text(bytes.begin(), bytes.end());
+      std::optional<ParticipantClaim> claim = parse_claim(text);
+      if (claim) {
+        // A change of QoS keeps the time it was first heard of.
+        const auto known = claims_.find(data.m_guid.guidPrefix);
+        claim->discovered = known != claims_.end() && known->second
+                                ? known->second->discovered
+                                : std::chrono::steady_clock::now();
+      }
+      claims_[data.m_guid.guidPrefix] = std::move(claim);
+      user_data_[data.m_guid.guidPrefix] = std::move(text);
     } else {
       user_data_.erase(data.m_guid.guidPrefix);
+      claims_.erase(data.m_guid.guidPrefix);
     }
+  }
+
+  std::optional<ParticipantClaim> claim(
+      const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const {
+    std::lock_guard lock(mutex_);
+    const auto it = claims_.find(prefix);
+    if (it == claims_.end()) return std::nullopt;
+    return it->second;
   }
 
   // nullopt: not discovered (yet).
@@ -103,6 +124,7 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
  private:
   mutable std::mutex mutex_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> user_data_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::optional<ParticipantClaim>> claims_;
 };
 
 // The readers a writer has matched, by GUID. Fast DDS 2.9 does not implement
@@ -267,6 +289,38 @@ DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& top
 
 DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& topic,
                                               SampleHandler on_sample,
+                                              const std::string& partition) {
+  return add_reader(
+      kind, topic,
+      SampleFromHandler([on_sample = std::move(on_sample)](Message&& m, const ParticipantKey&) {
+        on_sample(std::move(m));
+      }),
+      partition);
+}
+
+namespace {
+
+eprosima::fastrtps::rtps::GuidPrefix_t prefix_of(const ParticipantKey& key) {
+  eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+  std::copy(key.begin(), key.end(), prefix.value);
+  return prefix;
+}
+
+}  // namespace
+
+ParticipantKey DdsSession::own_key() const {
+  ParticipantKey key;
+  const auto& prefix = impl_->participant->guid().guidPrefix.value;
+  std::copy(std::begin(prefix), std::end(prefix), key.begin());
+  return key;
+}
+
+std::optional<ParticipantClaim> DdsSession::claim_of(const ParticipantKey& participant) const {
+  return impl_->directory.claim(prefix_of(participant));
+}
+
+DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& topic,
+                                              SampleFromHandler on_sample,
                                               const std::string& partition) {
   fdds::Subscriber* subscriber = impl_->subscriber(partition);
   fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();

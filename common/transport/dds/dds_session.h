@@ -8,19 +8,23 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/io/config.h"
 #include "common/transport/dds/qos.h"
 #include "common/transport/message.h"
+#include "common/transport/writer_binding.h"
 
 namespace skyweave::dds {
 
 class DdsSession {
  public:
-  // Called on a Fast DDS listener thread for every valid sample taken.
+  // Called on a Fast DDS listener thread for every valid sample taken (with its writer's
+  // participant, for the second kind).
   using SampleHandler = std::function<void(Message&&)>;
+  using SampleFromHandler = std::function<void(Message&&, const ParticipantKey& writer)>;
   using EndpointId = int;
 
   // Starts from the default participant profile of FASTRTPS_DEFAULT_PROFILES_FILE and
@@ -38,6 +42,13 @@ class DdsSession {
   EndpointId add_writer(Topic kind, const std::string& topic, const std::string& partition = "");
   EndpointId add_reader(Topic kind, const std::string& topic, SampleHandler on_sample,
                         const std::string& partition = "");
+  EndpointId add_reader(Topic kind, const std::string& topic, SampleFromHandler on_sample,
+                        const std::string& partition = "");
+
+  // This participant, and what another one's discovery data claims (nullopt: not discovered, or
+  // no claim of a run; writer_binding.h). Thread-safe.
+  ParticipantKey own_key() const;
+  std::optional<ParticipantClaim> claim_of(const ParticipantKey& participant) const;
 
   // The CDR size `m` takes on the wire (what TransportStats counts).
   std::uint32_t serialized_size(const Message& m) const;

@@ -75,8 +75,13 @@ void validate(const DdsOptions& o) {
 class DdsPort : public Port {
  public:
   DdsPort(DdsSession& session, const Outlets& outlets, DelayedWriter& delayed,
-          TransportStats& stats, const std::string& self)
-      : session_(session), outlets_(outlets), delayed_(delayed), stats_(stats), self_(self) {}
+          TransportStats& stats, const std::string& self, const WriterBinding& binding)
+      : session_(session),
+        outlets_(outlets),
+        delayed_(delayed),
+        stats_(stats),
+        self_(self),
+        binding_(binding) {}
 
   void publish(const Message& m, const PublishOptions& options) override {
     const Topic t = topic_of(m);
@@ -99,7 +104,9 @@ class DdsPort : public Port {
   Traffic traffic() const override {
     Traffic t;
     if (cpu_at_live_us_) t.stepping_cpu_us = process_cpu_us() - *cpu_at_live_us_;
+    const auto foreign = binding_.foreign();
     for (int k = 0; k < kTopicCount; ++k) {
+      t.topics[k].foreign_samples = foreign[k];
       const auto topic = static_cast<Topic>(k);
       // Ready samples wait for discovery; their latency says nothing about the run's hops.
       if (topic != Topic::kReady) t[topic].hop_latency_us = session_.hop_latency_us(topic);
@@ -118,6 +125,7 @@ class DdsPort : public Port {
   DelayedWriter& delayed_;
   TransportStats& stats_;
   const std::string& self_;
+  const WriterBinding& binding_;
   std::optional<std::uint64_t> cpu_at_live_us_;
 };
 
@@ -137,6 +145,12 @@ int rejoin_participant_id(const std::vector<Participant>& topology, const DdsOpt
   return dds::free_participant_id(o.dds.domain, static_cast<int>(topology.size()));
 }
 
+std::vector<std::string> names_of(const std::vector<Participant>& topology) {
+  std::vector<std::string> names;
+  for (const Participant& p : topology) names.push_back(p.name);
+  return names;
+}
+
 // One process's run: endpoints, ready protocol, the role's loop, flush.
 class Runner {
  public:
@@ -148,23 +162,34 @@ class Runner {
         dispatcher_(role_, port_, stats_),  // port_ is used only once the role runs
         rejoin_id_(rejoin_participant_id(topology_, options)),
         hubs_(hub_peers(topology_, options, rejoin_id_)),
-        session_(options.dds, options.profile_file, {options.run_id, options.self, rejoin_id_},
+        session_(options.dds, options.profile_file,
+                 {options.run_id, options.self, rejoin_id_, options.rejoin},
                  hubs_ ? &*hubs_ : nullptr),
+        binding_(options.run_id, names_of(topology_), options.self, session_.own_key()),
         outlets_(session_, topology_, options_.self),
         delayed_([this](const Message& m) { outlets_.write(m); }),
-        port_(session_, outlets_, delayed_, stats_, options_.self) {
+        port_(session_, outlets_, delayed_, stats_, options_.self, binding_) {
     readers_.fill(-1);
     for (int k = 0; k < kTopicCount; ++k) {
       const auto t = static_cast<Topic>(k);
       if (me().subscribes & topic_bit(t)) {
         readers_[k] = session_.add_reader(
-            t, topic_name(t), [this](Message&& m) { dispatcher_.deliver(std::move(m)); },
+            t, topic_name(t),
+            DdsSession::SampleFromHandler([this](Message&& m, const ParticipantKey& writer) {
+              if (binding_.admit(m, writer, session_.claim_of(writer))) {
+                dispatcher_.deliver(std::move(m));
+              }
+            }),
             read_partition(topology_, me(), t));
       }
     }
   }
 
-  ~Runner() { dispatcher_.close(); }
+  ~Runner() {
+    dispatcher_.close();
+    const auto foreign = binding_.foreign();
+    for (int k = 0; k < kTopicCount; ++k) stats_.topics[k].foreign_samples = foreign[k];
+  }
 
   void run() {
     wait_until_everyone_ready();
@@ -339,6 +364,7 @@ class Runner {
   int rejoin_id_;                      // -1: the participant id Fast DDS or the hubs pick
   std::optional<dds::HubPeers> hubs_;  // dds.discovery hubs
   DdsSession session_;
+  WriterBinding binding_;  // who may write what; foreign samples stop here
   Outlets outlets_;
   DelayedWriter delayed_;
   DdsPort port_;

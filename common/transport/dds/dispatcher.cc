@@ -76,8 +76,12 @@ void Dispatcher::handle(const Message& m) {
   stats_[topic_of(m)].samples_taken += 1;
   if (topic_of(m) == Topic::kReady) return;  // late or repeated; start-up is over
   if (role_.finished()) return;
-  last_message_ = SteadyClock::now().time_since_epoch().count();
+  const std::uint64_t before = role_.progress();
   role_.on_message(m, port_);
+  const std::uint64_t after = role_.progress();
+  if (after == 0 || after != before) {
+    last_message_ = SteadyClock::now().time_since_epoch().count();
+  }
 }
 
 void Dispatcher::rethrow_error() {

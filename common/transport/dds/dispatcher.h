@@ -53,7 +53,8 @@ class Dispatcher {
   bool finished();
   // Drops every later sample and waits for one being handled: before the port or role go away.
   void close();
-  // When the role last handled a sample, on any thread (the stall watchdog's clock).
+  // When the role last moved on with a sample (Role::progress), on any thread (the stall
+  // watchdog's clock).
   SteadyClock::time_point last_message() const;
 
  private:

@@ -16,6 +16,7 @@
 
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
+#include "common/transport/writer_binding.h"
 
 namespace skyweave::dds {
 
@@ -147,7 +148,7 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
   qos.name(profile_name == fdds::PARTICIPANT_QOS_DEFAULT.name().to_string()
                ? "skyweave " + who.run_id + " " + who.self
                : profile_name + " " + who.self);
-  const std::string user_data = "run_id=" + who.run_id + ";self=" + who.self;
+  const std::string user_data = claim_user_data(who.run_id, who.self, who.rejoin);
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
   // Every process's participant starts from the same unicast ports and moves on to the next free
   // ones; Fast DDS gives up after 100 tries, so the 101st process on a host had no port of its

@@ -48,6 +48,8 @@ struct ParticipantIdentity {
   // >= 0: the participant takes this id, and the ports that follow from it, instead of the first
   // free one (hub discovery sets its own).
   int participant_id = -1;
+  // A process started again in place of one that died: its user data says so (writer_binding.h).
+  bool rejoin = false;
 };
 
 // The run's settings on top of `qos`, the default participant profile (profiles.h): identity

@@ -14,6 +14,9 @@ struct TopicTraffic {
   std::uint64_t messages_written = 0;
   std::uint64_t bytes_written = 0;  // serialized CDR size, encapsulation included
   std::uint64_t samples_taken = 0;  // every valid sample read, wrong run_id and ready included
+  // Samples of participants that may not write them (writer_binding.h), not in samples_taken;
+  // set when the run ends.
+  std::uint64_t foreign_samples = 0;
 };
 
 // Written only by the thread that runs the role at the time (Role::on_message and publish run

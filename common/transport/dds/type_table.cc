@@ -1,8 +1,10 @@
 #include "common/transport/dds/type_table.h"
 
+#include <algorithm>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <iterator>
 #include <utility>
 
 #include "skyweave/msg/ActionPubSubTypes.h"
@@ -95,7 +97,11 @@ void take_all(fdds::DataReader* reader, const SampleFn& handler) {
       return;
     }
     if (info.valid_data) {
-      handler(Message(std::in_place_index<I>, std::move(sample)), info.source_timestamp.to_ns());
+      ParticipantKey writer;
+      const auto& prefix = info.sample_identity.writer_guid().guidPrefix.value;
+      std::copy(std::begin(prefix), std::end(prefix), writer.begin());
+      handler(Message(std::in_place_index<I>, std::move(sample)), info.source_timestamp.to_ns(),
+              writer);
     }
   }
 }

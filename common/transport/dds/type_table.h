@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "common/transport/message.h"
+#include "common/transport/writer_binding.h"
 
 namespace eprosima::fastdds::dds {
 class TopicDataType;
@@ -15,8 +16,9 @@ class DataReader;
 namespace skyweave::dds {
 
 // Takes every available sample of `reader` and hands each valid one over as a Message, with the
-// writer's source timestamp (CLOCK_REALTIME, ns).
-using SampleFn = std::function<void(Message&&, std::int64_t source_ns)>;
+// writer's source timestamp (CLOCK_REALTIME, ns) and its participant (GUID prefix).
+using SampleFn =
+    std::function<void(Message&&, std::int64_t source_ns, const ParticipantKey& writer)>;
 using TakeFn = void (*)(eprosima::fastdds::dds::DataReader*, const SampleFn&);
 
 // A new `XPubSubType` for the topic kind; the caller owns it (TypeSupport takes it over). Its
