@@ -55,6 +55,9 @@ struct DdsConfig {
   // whose readers every writer of the run must have matched before the first slot
   // (docs/protocol.md, "Extra readers"); 0 = wait for the run's own processes only.
   int extra_readers = 0;
+  // DDS Security (docs/protocol.md "Security"): a folder of `scripts/make-certs.sh` (the CA, each
+  // role's certificate, key and signed permissions, the signed governance); empty = off.
+  std::string security_dir;
 };
 
 // What the UAVs run and what the BS learns (`learn.algo`, or `--algo`; docs/learning.md).

@@ -1,6 +1,7 @@
 #include "common/io/config_schema.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -115,6 +116,21 @@ void read_discovery_server(const ConfigValue& v, ConfigDraft& d) {
     }
   }
   d.config.dds.discovery_server = text;
+}
+
+// A folder with what every participant of a secure run needs: its CA and governance (each role's
+// own files are checked when its process starts).
+void read_security_dir(const ConfigValue& v, ConfigDraft& d) {
+  const std::string allowed = "a folder made by scripts/make-certs.sh, or empty";
+  const std::string dir = read_string(v, allowed);
+  if (!dir.empty()) {
+    for (const char* file : {"ca.pem", "governance.p7s"}) {
+      if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / file)) {
+        config_fail(v.origin, v.key, dir + " has no " + file, allowed);
+      }
+    }
+  }
+  d.config.dds.security_dir = dir;
 }
 
 std::vector<SchemaEntry> build_schema() {
@@ -317,6 +333,10 @@ std::vector<SchemaEntry> build_schema() {
               Range::closed(0, 64),
               "participants besides the run's processes (recorders, other DDS programs) whose "
               "readers every writer of the run waits for before the first slot"),
+      {"dds.security.dir", "string", "\"\"", "", "a folder made by scripts/make-certs.sh, or empty",
+       "DDS Security: PKI-DH authentication, access control and AES-GCM-GMAC encryption with "
+       "the certificates and permissions in this folder; empty = off",
+       read_security_dir, [](const Config& c) { return text_node(c.dds.security_dir); }},
   };
   for (SchemaEntry& entry : learn_schema()) schema.push_back(std::move(entry));
   return schema;

@@ -6,6 +6,10 @@
 // real writer would send it: UAV 1's action and status, the BS's formation, the env's
 // observation of UAV 1 for the next slot, and the env's metrics (slot rows, an episode row and
 // the final figures, whose arrival would end the run); then it leaves.
+//
+// `--as ROLE` (a secure run, its certificate ROLE's from dds.security.dir): it is that role's
+// participant instead, and publishes only what the role's permissions allow: at that slot an
+// action and a status of UAV 1 (an impostor with UAV 2's certificate).
 #include <cmath>
 #include <limits>
 
@@ -18,8 +22,8 @@ namespace {
 
 class Rogue final : public Role {
  public:
-  Rogue(std::string run_id, int uavs, std::uint32_t at_slot)
-      : run_id_(std::move(run_id)), uavs_(uavs), at_slot_(at_slot) {}
+  Rogue(std::string run_id, int uavs, std::uint32_t at_slot, bool impostor)
+      : run_id_(std::move(run_id)), uavs_(uavs), at_slot_(at_slot), impostor_(impostor) {}
   std::string name() const override { return "rogue"; }
   TopicSet subscriptions() const override { return topic_bit(Topic::kSlot); }
   void start(Port&) override {}
@@ -32,6 +36,12 @@ class Rogue final : public Role {
       return;
     }
     if (s->slot() != at_slot_) return;
+    if (impostor_) {
+      out.publish(action(1, s->slot(), 0.5, run_id_));
+      out.publish(status(s->slot()));
+      done_ = true;
+      return;
+    }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     out.publish(action(static_cast<std::uint16_t>(uavs_ + 7), s->slot(), 0.1, run_id_));
     out.publish(action(1, s->slot(), nan, run_id_));
@@ -44,14 +54,7 @@ class Rogue final : public Role {
  private:
   void forge(std::uint32_t slot, Port& out) {
     out.publish(action(1, slot, 0.5, run_id_));
-    msg::Status status;
-    status.run_id() = run_id_;
-    status.slot(slot);
-    status.uav(1);
-    status.x(100.0);
-    status.y(100.0);
-    status.alive(true);
-    out.publish(status);
+    out.publish(status(slot));
     msg::FormationUpdate formation;
     formation.run_id() = run_id_;
     formation.slot(slot);
@@ -82,6 +85,17 @@ class Rogue final : public Role {
     out.publish(metrics(msg::MetricsKind::FINAL, slot));
   }
 
+  msg::Status status(std::uint32_t slot) const {
+    msg::Status s;
+    s.run_id() = run_id_;
+    s.slot(slot);
+    s.uav(1);
+    s.x(100.0);
+    s.y(100.0);
+    s.alive(true);
+    return s;
+  }
+
   msg::Metrics metrics(msg::MetricsKind kind, std::uint32_t slot) {
     msg::Metrics m;
     m.run_id() = run_id_;
@@ -107,6 +121,7 @@ class Rogue final : public Role {
   std::string run_id_;
   int uavs_;
   std::uint32_t at_slot_;
+  bool impostor_;
   bool done_ = false;
 };
 
@@ -120,13 +135,16 @@ int main(int argc, char** argv) {
   add_role_process_options(app, args);
   std::uint32_t at_slot = 5;
   app.add_option("--at-slot", at_slot, "slot of episode 0 at which to publish");
+  std::string as;
+  app.add_option("--as", as,
+                 "be this role's participant (its certificate) and forge UAV 1's action");
   try {
     app.parse(argc, argv);
     const Config config = load_config(args.config_path, args.sets);
-    Rogue rogue(args.run_id, config.scenario.uavs.count, at_slot);
+    Rogue rogue(args.run_id, config.scenario.uavs.count, at_slot, !as.empty());
     DdsOptions options;
     options.run_id = args.run_id;
-    options.self = "rogue";
+    options.self = as.empty() ? "rogue" : as;
     // The rogue and the readers of what it writes: the env, the BS, UAV 1 and the launcher (the
     // run's ready hub, topology.h). The rogue waits for their endpoints and the launcher's go,
     // not for the whole run's topology (the run does not wait for the rogue either; it must just
@@ -141,6 +159,14 @@ int main(int argc, char** argv) {
                         {"uav 1", ready, topic_bit(Topic::kObservation) | ready, 1},
                         {"launcher", ready, topic_bit(Topic::kMetrics) | ready},
                         {"rogue", forged | ready, topic_bit(Topic::kSlot) | ready}};
+    if (!as.empty()) {
+      options.topology = {
+          {"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
+          {"bs", ready, topic_bit(Topic::kStatus) | ready},
+          {"launcher", ready, ready},
+          {as, topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) | ready,
+           topic_bit(Topic::kSlot) | ready}};
+    }
     options.dds = config.dds;
     options.discovery_timeout_s = args.discovery_timeout_s;
     run_role_over_dds(rogue, options);

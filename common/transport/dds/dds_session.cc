@@ -75,6 +75,20 @@ class ReaderListener : public fdds::DataReaderListener {
   SampleFn on_sample_;
 };
 
+// The common name of the certificate an identity token names ("dds.cert.sn": "CN=uav 3"), nullopt
+// without one (security off).
+std::optional<std::string> certified_role(const eprosima::fastrtps::rtps::IdentityToken& token) {
+  for (const auto& p : token.properties()) {
+    if (p.name() != "dds.cert.sn") continue;
+    const std::string& sn = p.value();
+    const std::size_t cn = sn.find("CN=");
+    if (cn == std::string::npos) return std::nullopt;
+    const std::size_t end = sn.find_first_of(",/", cn);
+    return sn.substr(cn + 3, end == std::string::npos ? std::string::npos : end - cn - 3);
+  }
+  return std::nullopt;
+}
+
 // The user data of every participant discovered, by GUID prefix: a matched reader's GUID prefix is
 // its participant's, so the start-up barrier can tell the run's own readers from a recorder's.
 class ParticipantDirectory : public fdds::DomainParticipantListener {
@@ -90,6 +104,11 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
       const auto& bytes = data.m_userData.data_vec();
       std::string text(bytes.begin(), bytes.end());
       std::optional<ParticipantClaim> claim = parse_claim(text);
+      // Under DDS Security the role is the one its certificate names (authenticated before any
+      // of its samples can arrive), not what its user data says.
+      if (const std::optional<std::string> certified = certified_role(data.identity_token_)) {
+        if (claim) claim->role = *certified;
+      }
       if (claim) {
         // A change of QoS keeps the time it was first heard of.
         const auto known = claims_.find(data.m_guid.guidPrefix);
@@ -260,7 +279,10 @@ DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
   if (impl_->participant == nullptr) {
     throw std::runtime_error("dds: cannot create a participant on domain " +
                              std::to_string(dds.domain) + " with transport " + dds.transport +
-                             " (domain must be in [0, 232])");
+                             (dds.security_dir.empty()
+                                  ? " (domain must be in [0, 232])"
+                                  : " and dds.security.dir " + dds.security_dir +
+                                        " (Fast DDS's SECURITY errors above say why)"));
   }
   // From here on the destructor does not run if we throw: clean up by hand.
   try {

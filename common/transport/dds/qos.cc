@@ -10,6 +10,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -141,6 +142,42 @@ bool data_sharing_allowed(const DdsConfig& dds) {
 
 }  // namespace
 
+namespace {
+
+// A role's files in dds.security.dir: "uav 3" -> uav-3.pem, uav-3.key, uav-3.permissions.p7s.
+std::string security_file_stem(const std::string& role) {
+  std::string stem = role;
+  for (char& ch : stem) ch = ch == ' ' ? '-' : ch;
+  return stem;
+}
+
+void apply_security(fdds::DomainParticipantQos& qos, const std::string& dir,
+                    const std::string& role) {
+  const std::filesystem::path folder(dir);
+  const std::string stem = security_file_stem(role);
+  auto file = [&](const std::string& name) {
+    const std::filesystem::path path = folder / name;
+    if (!std::filesystem::is_regular_file(path)) {
+      throw std::runtime_error("dds.security.dir: " + path.string() + " is missing (" + role +
+                               "'s; scripts/make-certs.sh DIR N makes every role's)");
+    }
+    return "file://" + std::filesystem::absolute(path).string();
+  };
+  auto& p = qos.properties().properties();
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file("ca.pem"));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(stem + ".pem"));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(stem + ".key"));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file("ca.pem"));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.p7s"));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                 file(stem + ".permissions.p7s"));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
 void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
                            const ParticipantIdentity& who, const HubPeers* hubs) {
   // A profile that names nothing leaves Fast DDS's own default name.
@@ -156,6 +193,8 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
   // every UAV the IDL allows, plus env, bs and launcher.
   qos.wire_protocol().builtin.mutation_tries = 4096;
   if (who.participant_id >= 0) qos.wire_protocol().participant_id = who.participant_id;
+
+  if (!dds.security_dir.empty()) apply_security(qos, dds.security_dir, who.self);
 
   auto& transport = qos.transport();
   if (dds.transport == "shm") {
