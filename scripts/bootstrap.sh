@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake ninja-build pkg-config git procps clang-format parallel
+  g++ cmake ninja-build pkg-config git procps clang-format parallel openssl
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libnlopt-cxx-dev libspdlog-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

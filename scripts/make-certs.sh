@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # The files of a DDS Security run (docs/protocol.md "Security") for `dds.security.dir`: a CA, one
-# certificate and key per role (env, bs, launcher, uav-1 .. uav-N), the governance and each role's
-# permissions, signed by the CA (openssl smime).
+# certificate and key per role (env, bs, launcher, uav-1 .. uav-N, and pinger and echo for
+# `skyweave bench`), the governance and each role's permissions, signed by the CA (openssl smime).
 #
 #   scripts/make-certs.sh DIR N
 #
 # DIR/ca.pem (the identity and permissions CA; ca.key stays beside it: keep it to itself),
 # DIR/governance.p7s, and per role ROLE.pem, ROLE.key, ROLE.permissions.p7s. A role's certificate
 # names it (CN=uav 3) and its permissions let it publish and subscribe exactly the topics its
-# role uses (common/transport/topology.cc), on any domain and partition. The governance admits
+# role uses (common/transport/topology.cc) and the benchmarks' topics, on any domain and
+# partition. The governance admits
 # authenticated participants only and encrypts discovery, liveliness and data. ECDSA P-256,
 # valid 10 years. Making a folder again replaces its files.
 set -euo pipefail
@@ -57,8 +58,12 @@ cat >governance.xml <<'EOF'
 EOF
 sign governance.xml governance.p7s
 
-# Topics as the topology gives them to each role (ready both ways for everyone).
-topics() { for t in "$@"; do echo "          <topic>skyweave/$t</topic>"; done; }
+# Topics as the topology gives them to each role (ready both ways for everyone), and the
+# benchmarks' own (`skyweave bench`: skyweave/bench/...).
+topics() {
+  for t in "$@"; do echo "          <topic>skyweave/$t</topic>"; done
+  echo "          <topic>skyweave/bench/*</topic>"
+}
 permissions() {  # ROLE FILE "PUBLISHED" "SUBSCRIBED"
   cat >"$2.permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
@@ -107,4 +112,7 @@ for ((i = 1; i <= uavs; i++)); do
   role "uav $i" "action status proposal experience metrics ready" \
     "slot observation formation policy proposal ready"
 done
-echo "make-certs: $dir: CA, governance and $((uavs + 3)) roles (env, bs, launcher, uav-1..uav-$uavs)" >&2
+# The round trip of `skyweave bench dds-pingpong` (and of bench swarm's RTT figure).
+role pinger "" ""
+role echo "" ""
+echo "make-certs: $dir: CA, governance, $((uavs + 3)) roles (env, bs, launcher, uav-1..uav-$uavs) and the benchmarks' pinger and echo" >&2
