@@ -13,10 +13,14 @@
 // consumed here; the role never sees them. Samples taken before start are kept and delivered
 // right after it.
 //
+// Writers: a sample whose participant does not hold the role that may write it (a recorder's, a
+// rogue's, another run's, a forgery in another role's name) is dropped as it is taken, before the
+// dispatcher, and counted by topic (writer_binding.h; Port::traffic foreign_samples).
+//
 // Isolation of concurrent runs: the launcher gives each run its own domain; the run id is also in
 // the participant's user data ("run_id=RUN;self=SELF") and name ("skyweave RUN SELF", or
-// "NAME SELF" under an XML profile that names the participant NAME). Samples of another run_id
-// are still delivered to the role, which counts them as rejected (wrong_run).
+// "NAME SELF" under an XML profile that names the participant NAME). A participant of another run
+// holds no role of this one: its samples are foreign.
 //
 // XML profiles: the participant starts from the default participant profile of
 // FASTRTPS_DEFAULT_PROFILES_FILE and `profile_file` (profiles.h); the run's domain, identity,
