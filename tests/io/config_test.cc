@@ -259,6 +259,22 @@ TEST(Config, DiscoveryServerMustBeHostPort) {
             "h:11811");
 }
 
+TEST(Config, SecurityDirMustHoldTheCaAndTheGovernance) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "skyweave-config-security";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string yaml = "dds:\n  security:\n    dir: " + dir.string() + "\n";
+  EXPECT_EQ(error_of(yaml), "config error: s.yaml:3: dds.security.dir: " + dir.string() +
+                                " has no ca.pem (allowed: a folder made by scripts/make-certs.sh, "
+                                "or empty)");
+  std::ofstream(dir / "ca.pem") << "x";
+  EXPECT_NE(error_of(yaml).find("has no governance.p7s"), std::string::npos);
+  std::ofstream(dir / "governance.p7s") << "x";
+  EXPECT_EQ(parse_config(yaml, "s.yaml").dds.security_dir, dir.string());
+  EXPECT_EQ(parse_config("{}", "s.yaml").dds.security_dir, "");
+}
+
 // --- ranges ---
 
 TEST(Config, OutOfRangeNamesAllowedRange) {
@@ -595,6 +611,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "dds.discovery",
                                          "dds.discovery_server",
                                          "dds.extra_readers",
+                                         "dds.security.dir",
                                          "learn.algo",
                                          "learn.actor_lr",
                                          "learn.critic_lr",
