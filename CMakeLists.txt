@@ -14,6 +14,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(SKYWEAVE_MARCH "" CACHE STRING "-march for the project's code: x86-64-v3, native, ... (empty: compiler default)")
 option(SKYWEAVE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SKYWEAVE_BENCH "Build the Google Benchmark programs in bench/" ON)
+# The libFuzzer targets of fuzz/ (clang only, docs/security.md): the project's code instrumented
+# for coverage-guided fuzzing with ASan and UBSan, and for source line coverage reports.
+option(SKYWEAVE_FUZZ "Build the libFuzzer targets of fuzz/ instead of the programs and tests" OFF)
 
 # Every dependency comes from Debian (see README, "Dependencies").
 find_package(fastcdr REQUIRED)
@@ -31,6 +34,16 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 if(SKYWEAVE_MARCH)
   add_compile_options(-march=${SKYWEAVE_MARCH})
 endif()
+if(SKYWEAVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKYWEAVE_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  # -O1: what libFuzzer's documentation recommends, fast enough and the stack traces still exact.
+  add_compile_options(-O1 -gline-tables-only -fno-omit-frame-pointer
+                      -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fprofile-instr-generate -fcoverage-mapping)
+  add_link_options(-fsanitize=address,undefined -fprofile-instr-generate)
+endif()
 if(SKYWEAVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -38,7 +51,10 @@ endif()
 
 # Warnings as errors for the project's own code; generated IDL code is built without them.
 # -Wrestrict: GCC 12 at -O3 reports false positives on std::string concatenation (GCC bug 105329).
-set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wno-restrict)
+set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND SKYWEAVE_WARNINGS -Wno-restrict)
+endif()
 if(SKYWEAVE_MARCH STREQUAL "native")
   # GCC 12 reports -Wmaybe-uninitialized inside its own avx512fintrin.h when Eigen's AVX-512 code is
   # inlined into ours (a false positive in a system header it still attributes to our file).
@@ -118,16 +134,25 @@ function(skyweave_role name program)
   target_link_libraries(${program} PRIVATE ${uses})
 endfunction()
 
-add_subdirectory(idl)
-add_subdirectory(common)
-add_subdirectory(common/transport)
-add_subdirectory(common/app)
-add_subdirectory(environment)
-add_subdirectory(uav_agent)
-add_subdirectory(bs_agent)
-add_subdirectory(launcher)
+# The fuzz build makes only the fuzzers and the libraries they link.
+set(skyweave_product_only "")
+if(SKYWEAVE_FUZZ)
+  set(skyweave_product_only EXCLUDE_FROM_ALL)
+endif()
+add_subdirectory(idl ${skyweave_product_only})
+add_subdirectory(common ${skyweave_product_only})
+add_subdirectory(common/transport ${skyweave_product_only})
+add_subdirectory(common/app ${skyweave_product_only})
+add_subdirectory(environment ${skyweave_product_only})
+add_subdirectory(uav_agent ${skyweave_product_only})
+add_subdirectory(bs_agent ${skyweave_product_only})
 
 enable_testing()
+if(SKYWEAVE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+add_subdirectory(launcher)
 add_subdirectory(tests)
 if(SKYWEAVE_BENCH)
   find_package(benchmark REQUIRED)

@@ -29,3 +29,8 @@ add_library(skyweave_msg STATIC ${gen_sources})
 target_include_directories(skyweave_msg PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${gen_dir})
 target_link_libraries(skyweave_msg PUBLIC fastcdr fastrtps)
 set_target_properties(skyweave_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# clang (the fuzz build) in C++20 finds fastcdr's enum comparisons ambiguous with Fast DDS 2.9's
+# bitmask operator== template (reversed candidates); the generated code is C++11 and builds as such.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_target_properties(skyweave_msg PROPERTIES CXX_STANDARD 17)
+endif()

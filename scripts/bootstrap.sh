@@ -3,8 +3,11 @@
 # nothing is missing; run by scripts/demo.sh and scripts/test.sh before they build.
 set -euo pipefail
 
+# clang, llvm (llvm-profdata, llvm-cov) and libclang-rt-14-dev (libFuzzer, the sanitizer runtimes,
+# only recommended by clang): the fuzz build (scripts/fuzz.sh).
 packages=(
   g++ cmake ninja-build pkg-config git procps clang-format parallel
+  clang llvm libclang-rt-14-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libnlopt-cxx-dev libspdlog-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Checks every #include "..." of the project's own code (common/, environment/, uav_agent/,
-# bs_agent/, launcher/) against the layer table layers.txt: a file may include files of its own
-# layer and of the layers its layer uses, directly or through the layers those use. The link
+# bs_agent/, launcher/, fuzz/) against the layer table layers.txt: a file may include files of its
+# own layer and of the layers its layer uses, directly or through the layers those use. The link
 # checks of the build see only calls into non-inline code; this sees types, inline functions and
 # templates too. Prints every other arrow as `FILE:LINE: FROM -> TO (INCLUDE)` and exits 1.
 #
@@ -10,7 +10,7 @@ set -euo pipefail
 root=${1:-$(dirname "$0")/..}
 cd "$root"
 
-folders=(common environment uav_agent bs_agent launcher)
+folders=(common environment uav_agent bs_agent launcher fuzz)
 mapfile -t files < <(find "${folders[@]}" -type f \( -name '*.h' -o -name '*.cc' \) | sort)
 
 # grep prints FILE:LINE:TEXT; -H also for a single file. `|| true`: no include at all is no error.

@@ -5,8 +5,7 @@
 namespace skyweave {
 
 EpisodeSchedule::EpisodeSchedule(int train, const LearnConfig& learn)
-    : train_(train),
-      every_(learn.eval_every),
+    : every_(learn.eval_every),
       evals_(learn.eval_every > 0 ? learn.eval_episodes : 0),
       total_(train + (learn.eval_every > 0 ? train / learn.eval_every * learn.eval_episodes : 0)) {}
 

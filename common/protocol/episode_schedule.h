@@ -30,7 +30,6 @@ class EpisodeSchedule {
   int wire_of_train(int k) const;
 
  private:
-  int train_;
   int every_;
   int evals_;
   int total_;
