@@ -49,7 +49,9 @@ Message MessageCodec::decode(std::string_view bytes) const {
   const std::size_t index = static_cast<unsigned char>(bytes[0]);
   Message m = make_empty<0>(index);
   SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size() - 1));
-  std::memcpy(payload.data, bytes.data() + 1, bytes.size() - 1);
+  // A topic byte alone leaves the payload without a buffer (data null): nothing to copy, and
+  // memcpy from or to null is undefined even for 0 bytes.
+  if (bytes.size() > 1) std::memcpy(payload.data, bytes.data() + 1, bytes.size() - 1);
   payload.length = static_cast<std::uint32_t>(bytes.size() - 1);
   void* data = std::visit([](auto& s) { return static_cast<void*>(&s); }, m);
   bool ok = false;
