@@ -2,6 +2,7 @@
 #include "common/learn/serialize.h"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -13,6 +14,11 @@ static_assert(std::endian::native == std::endian::little,
 namespace {
 
 constexpr float kMlpFormat = 1.0f;
+// Integers are stored as floats, exact up to 2^24.
+constexpr float kMaxLayerSize = 16777216.0f;
+
+// Whether v is a whole number in [lo, hi] (NaN is not).
+bool whole_in(float v, float lo, float hi) { return v >= lo && v <= hi && v == std::floor(v); }
 
 void check_sizes(const std::vector<int>& got, const std::vector<int>& want, const char* what) {
   if (got != want) {
@@ -41,24 +47,37 @@ Mlp mlp_from_floats(std::span<const float> f) {
     throw std::invalid_argument("policy weights: not an MLP of format 1 (" +
                                 std::to_string(f.size()) + " floats)");
   }
-  const auto n_sizes = static_cast<std::size_t>(f[1]);
-  if (n_sizes < 2 || n_sizes > 64 || f.size() < 3 + n_sizes) {
+  // The counts come from a Policy sample or a checkpoint: each is checked to be a whole number
+  // in range before it is converted (a float beyond int does not convert: undefined behaviour),
+  // and the parameters the sizes need against the floats there are before the network is built
+  // (sizes of 10^5 would allocate 10^10 parameters).
+  if (!whole_in(f[1], 2, 64) || f.size() < 3 + static_cast<std::size_t>(f[1])) {
     throw std::invalid_argument("policy weights: bad layer count " + std::to_string(f[1]));
   }
+  const auto n_sizes = static_cast<std::size_t>(f[1]);
   std::vector<int> sizes;
-  for (std::size_t k = 0; k < n_sizes; ++k) sizes.push_back(static_cast<int>(f[2 + k]));
+  for (std::size_t k = 0; k < n_sizes; ++k) {
+    if (!whole_in(f[2 + k], 1, kMaxLayerSize)) {
+      throw std::invalid_argument("policy weights: layer size " + std::to_string(f[2 + k]) +
+                                  " is not a whole number in [1, 2^24]");
+    }
+    sizes.push_back(static_cast<int>(f[2 + k]));
+  }
   const float output = f[2 + n_sizes];
   if (output != 0.0f && output != 1.0f) {
     throw std::invalid_argument("policy weights: output kind " + std::to_string(output) +
                                 " is neither 0 (linear) nor 1 (tanh)");
   }
-  Mlp mlp(sizes, output == 1.0f ? Output::kTanh : Output::kLinear);
   const std::size_t header = 3 + n_sizes;
-  if (f.size() != header + static_cast<std::size_t>(mlp.num_params())) {
-    throw std::invalid_argument("policy weights: " + std::to_string(f.size() - header) +
-                                " parameters, layer sizes need " +
-                                std::to_string(mlp.num_params()));
+  std::uint64_t needed = 0;  // below 64 * 2^48
+  for (std::size_t l = 0; l + 1 < n_sizes; ++l) {
+    needed += std::uint64_t(sizes[l + 1]) * std::uint64_t(sizes[l]) + std::uint64_t(sizes[l + 1]);
   }
+  if (f.size() - header != needed) {
+    throw std::invalid_argument("policy weights: " + std::to_string(f.size() - header) +
+                                " parameters, layer sizes need " + std::to_string(needed));
+  }
+  Mlp mlp(sizes, output == 1.0f ? Output::kTanh : Output::kLinear);
   std::memcpy(mlp.params().data(), f.data() + header, sizeof(float) * mlp.num_params());
   return mlp;
 }

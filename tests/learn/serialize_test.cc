@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +58,29 @@ TEST(LearnSerialize, RejectsWrongSizesAndLengths) {
   f.pop_back();
   EXPECT_THROW(mlp_from_floats(f), std::invalid_argument);
   EXPECT_THROW(mlp_from_floats(std::vector<float>{2.0f, 2.0f}), std::invalid_argument);
+}
+
+// Policy samples and checkpoints carry the layer sizes as floats: a size that is no whole number
+// in [1, 2^24] (1e32 does not even convert to int) is named, and sizes whose parameters the floats
+// do not hold are rejected before the network is built (1e5 x 1e5 would be 10^10 floats).
+TEST(LearnSerialize, RejectsLayerSizesOutOfRangeBeforeBuildingTheNetwork) {
+  const auto error = [](std::vector<float> f) -> std::string {
+    try {
+      mlp_from_floats(f);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(error({1.0f, 2.0f, 1e32f, 3.0f, 0.0f}).find("layer size"), std::string::npos);
+  EXPECT_NE(error({1.0f, 2.0f, 2.5f, 3.0f, 0.0f}).find("not a whole number in [1, 2^24]"),
+            std::string::npos);
+  EXPECT_NE(error({1.0f, -3.0f, 2.0f, 3.0f, 0.0f}).find("bad layer count"), std::string::npos);
+  EXPECT_NE(error({1.0f, std::nanf(""), 2.0f, 3.0f, 0.0f}).find("bad layer count"),
+            std::string::npos);
+  // Header of 3 + 2 floats, then 3 parameters; 1e5 * 1e5 weights + 1e5 biases needed.
+  EXPECT_EQ(error({1.0f, 2.0f, 1e5f, 1e5f, 0.0f, 0.0f, 0.0f, 0.0f}),
+            "policy weights: 3 parameters, layer sizes need 10000100000");
 }
 
 void expect_same_state(MeetTrainer& a, MeetTrainer& b) {
