@@ -220,6 +220,12 @@ void JournaledRole::replay(Port& out) {
   const auto& records = existing_.records;
   std::size_t first = 0;
   if (records.front().kind == kSnapshot) {
+    // Only a role that saves its state writes snapshots: another role's journal, or a corrupt
+    // one, is refused as such (Role::restore_state would throw std::logic_error).
+    if (!role_.saves_state()) {
+      throw std::runtime_error("journal: begins with a snapshot, and " + role_.name() +
+                               " keeps none");
+    }
     Snapshot snapshot = decode_snapshot(records.front().payload);
     role_.restore_state(std::span(reinterpret_cast<const std::uint8_t*>(snapshot.state.data()),
                                   snapshot.state.size()));
