@@ -1,6 +1,11 @@
 #include "common/io/config_tree.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
+#include <sstream>
 
 #include "common/io/config.h"
 #include "common/io/config_schema.h"
@@ -88,23 +93,64 @@ void walk(const YAML::Node& map, const std::string& prefix, const std::string& f
   }
 }
 
-}  // namespace
+// Where each of the first `limit` documents of `yaml_text` starts; the events themselves go
+// nowhere.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> starts;
+};
 
-ConfigTree read_config_tree(const std::string& yaml_text, const std::string& source_name) {
-  std::vector<YAML::Node> documents;
+std::vector<YAML::Mark> document_starts(const std::string& yaml_text,
+                                        const std::string& source_name, std::size_t limit) {
+  std::istringstream in(yaml_text);
+  YAML::Parser parser(in);
+  DocumentStarts handler;
   try {
-    documents = YAML::LoadAll(yaml_text);
+    while (handler.starts.size() < limit && parser.HandleNextDocument(handler)) {
+    }
   } catch (const YAML::Exception& e) {
     throw ConfigError("config error: " + Origin{source_name, e.mark.line + 1}.where() +
                       ": YAML syntax error: " + e.msg);
   }
-  if (documents.empty())
-    throw ConfigError("config error: " + source_name + ": empty configuration");
-  if (documents.size() > 1) {
-    throw ConfigError("config error: " + Origin{source_name, documents[1].Mark().line + 1}.where() +
+  return handler.starts;
+}
+
+}  // namespace
+
+ConfigTree read_config_tree(const std::string& yaml_text, const std::string& source_name) {
+  // yaml-cpp 0.7 (Debian 12) never returns from LoadAll on a text where no node can start (a ','
+  // at the top level): the parser reports an empty document again and again without moving on,
+  // and LoadAll keeps them all until memory runs out. So the documents are counted first, up to
+  // two, and a second one that starts where the first did is the syntax error it stands for.
+  const std::vector<YAML::Mark> starts = document_starts(yaml_text, source_name, 2);
+  if (starts.empty()) throw ConfigError("config error: " + source_name + ": empty configuration");
+  if (starts.size() > 1 && starts[1].pos == starts[0].pos) {
+    throw ConfigError("config error: " + Origin{source_name, starts[0].line + 1}.where() +
+                      ": YAML syntax error: no node can start here");
+  }
+  if (starts.size() > 1) {
+    throw ConfigError("config error: " + Origin{source_name, starts[1].line + 1}.where() +
                       ": more than one YAML document (allowed: one map of sections)");
   }
-  const YAML::Node& root = documents.front();
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("config error: " + Origin{source_name, e.mark.line + 1}.where() +
+                      ": YAML syntax error: " + e.msg);
+  }
   if (!root.IsMap()) {
     throw ConfigError("config error: " + Origin{source_name, root.Mark().line + 1}.where() +
                       ": the top level is " + describe_node(root) +

@@ -96,6 +96,16 @@ TEST(Config, EmptyFileIsAnErrorNamingTheFile) {
   EXPECT_EQ(error_of("# only a comment\n\n"), "config error: s.yaml: empty configuration");
 }
 
+// yaml-cpp 0.7 never returns from LoadAll on these (it keeps reading empty documents at the ','):
+// a syntax error at the line where no node can start.
+TEST(Config, TextWhereNoNodeCanStartIsASyntaxErrorNotAHang) {
+  EXPECT_EQ(error_of(","), "config error: s.yaml:1: YAML syntax error: no node can start here");
+  EXPECT_EQ(error_of("# comment\n, with 100 ms slots\nuavs:\n  count: 2\n"),
+            "config error: s.yaml:2: YAML syntax error: no node can start here");
+  EXPECT_EQ(error_of("uavs:\n  count: 2\n---\nseed: 1\n"),
+            "config error: s.yaml:3: more than one YAML document (allowed: one map of sections)");
+}
+
 TEST(Config, MissingFileCannotBeRead) {
   const std::string path = testing::TempDir() + "/does-not-exist.yaml";
   try {
