@@ -1,6 +1,8 @@
 #include "common/protocol/validate.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "common/protocol/formation_msg.h"
 #include "common/protocol/gate.h"
@@ -62,7 +64,10 @@ Rejection validate(const msg::Status& s, const SampleRules& r) {
   if (!all_finite(s.x(), s.y(), s.energy_j())) return "non_finite";
   if (!sc.area.contains({s.x(), s.y()}) || s.buffer_bits() < 0 ||
       s.buffer_bits() > sc.uavs.buffer_bits || s.covered_gu_bits() < 0 || s.energy_j() < 0 ||
-      s.hop() < -1 || s.hop() > sc.uavs.count) {
+      s.hop() < -1 || s.hop() > sc.uavs.count ||
+      // The BS takes the report's age as now - sent_ns in TimeNs (int64): a time beyond it would
+      // turn negative and overflow the difference.
+      s.sent_ns() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
     return "out_of_range";
   }
   return std::nullopt;

@@ -78,6 +78,9 @@ TEST(Validate, Status) {
   EXPECT_EQ(with(s, r, [](auto& x) { x.covered_gu_bits(-1); }), "out_of_range");
   EXPECT_EQ(with(s, r, [](auto& x) { x.energy_j(-0.5); }), "out_of_range");
   EXPECT_EQ(with(s, r, [](auto& x) { x.hop(3); }), "out_of_range");
+  // The BS's report age is now - sent_ns in int64: 2^63 would overflow it.
+  EXPECT_EQ(with(s, r, [](auto& x) { x.sent_ns(std::uint64_t{1} << 63); }), "out_of_range");
+  EXPECT_EQ(with(s, r, [](auto& x) { x.sent_ns((std::uint64_t{1} << 63) - 1); }), std::nullopt);
 }
 
 TEST(Validate, Observation) {
