@@ -1,6 +1,7 @@
 #include "bs_agent/trainer.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "common/learn/checkpoint.h"
@@ -155,7 +156,13 @@ Counters read_counters(std::span<const std::uint8_t> payload, const std::string&
   c.train_slot = r.get_u64();
   c.version = r.get_u64();
   c.updates = r.get_u64();
-  c.train_episodes = static_cast<int>(r.get_u32());
+  // Stored as u32, used as int: a count beyond int would turn negative (and train_episodes - 1
+  // overflow in start_after).
+  const std::uint32_t train_episodes = r.get_u32();
+  if (train_episodes > static_cast<std::uint32_t>(std::numeric_limits<int>::max())) {
+    r.fail("training episode count " + std::to_string(train_episodes) + " beyond int");
+  }
+  c.train_episodes = static_cast<int>(train_episodes);
   return c;
 }
 

@@ -331,5 +331,21 @@ TEST(Trainer, RestoreRejectsPayloadsThatDoNotFit) {
   EXPECT_THROW(other.restore(payload, "ckpt"), std::runtime_error);
 }
 
+// The counters' training episode count (u32 at byte 24) beyond int: named, not a negative count
+// (whose train_episodes - 1 would overflow).
+TEST(Trainer, RestoreRejectsATrainingEpisodeCountBeyondInt) {
+  const Config c = config();
+  Trainer t(c, 1);
+  std::vector<std::uint8_t> payload = t.checkpoint();
+  payload[27] = 0x80;  // little-endian 2^31
+  try {
+    Trainer::start_of(payload, EpisodeSchedule(1, c.learn), "ckpt");
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "ckpt: training episode count 2147483648 beyond int (at byte 28)");
+  }
+  EXPECT_THROW(t.restore(payload, "ckpt"), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace skyweave
