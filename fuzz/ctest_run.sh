@@ -10,7 +10,7 @@ mkdir -p "$work/corpus" "$work/crashes"
 regressions=$fuzz_dir/regressions/$target
 if compgen -G "$regressions/*" >/dev/null; then
   echo "replaying $(ls "$regressions" | wc -l) regression inputs of $target"
-  "$fuzzer" -runs=1 "$regressions"/*
+  "$fuzzer" -runs=1 -timeout=10 "$regressions"/*
 fi
 "$fuzzer" -seed=1 -max_total_time="${FUZZ_TEST_SECONDS:-8}" -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$work/crashes/" -print_final_stats=1 "$work/corpus" "$fuzz_dir/corpus/$target"

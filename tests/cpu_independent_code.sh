@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Nothing a run's results come from may round differently on another CPU that runs the same
 # binary. Two ways it could, both checked in the archive of every layer of layers.txt except the
-# launcher and its statistics of experiments (stats):
+# launcher, its statistics of experiments (stats) and the fuzzers (fuzz, no library):
 #  - a call to the C library's elementary functions (exp, log, pow, sin, ...): glibc picks their
 #    code by the CPU when a program loads (common/math/elementary.h says why);
 #  - an approximate instruction (rcpps, rsqrtps and their AVX-512 forms): the CPU makers'
@@ -14,7 +14,7 @@ names='exp|exp2|exp10|expm1|log|log2|log10|log1p|logb|pow|sin|cos|tan|sincos|asi
 names+='|atan2|sinh|cosh|tanh|asinh|acosh|atanh|erf|erfc|lgamma|tgamma|hypot|cbrt'
 calls="^(__)?($names)[fl]?(_finite)?(@.*)?\$"
 approximate='\bv?(rcp|rsqrt)(14|28)?(ps|ss|pd|sd)\b'
-layers=$(awk '/^[a-z]/ && $1 != "launcher" && $1 != "stats" && $1 != "msg" { print $1 }' \
+layers=$(awk '/^[a-z]/ && $1 !~ /^(launcher|stats|msg|fuzz)$/ { print $1 }' \
            "$source/layers.txt")
 archives=()
 for layer in $layers; do
