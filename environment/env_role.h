@@ -58,8 +58,8 @@ class EnvRole final : public Role {
   // eval_slots.csv, with the formation scores in force, to rows_; publish_rows sends what rows_
   // holds. The rows go out in batches of rows_per_sample_ (every UAV's row of up to 64 slots) and
   // at the end of each episode: one sample per slot cost the launcher a wake-up and the env a
-  // write every slot (some 12 % of the slot's floor, README "The swarm over Fast DDS"), and the
-  // collector writes slots.csv per finished episode only, so a crash loses no more.
+  // write every slot (some 12 % of the slot's floor, docs/performance.md "The swarm over Fast
+  // DDS"), and the collector writes slots.csv per finished episode only, so a crash loses no more.
   void add_slot_rows(SlotId id, const std::vector<msg::ActionSource>& sources);
   void publish_rows(Port& out);
   void start_episode();

@@ -25,7 +25,7 @@ declare -A focus=(
 scripts/bootstrap.sh
 scripts/build.sh fuzz >/dev/null
 bin=build/fuzz/bin
-# Fast DDS at exit: see tests/lsan.supp and the README's "Dependencies".
+# Fast DDS at exit: see tests/lsan.supp and docs/dependencies.md.
 # A smaller quarantine than ASan's 256 MB: the fuzzers' heaps stay small between inputs.
 export ASAN_OPTIONS="new_delete_type_mismatch=0:detect_leaks=1:quarantine_size_mb=64${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"

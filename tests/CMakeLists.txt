@@ -1,5 +1,5 @@
 include(GoogleTest)
-# Sanitizer build: Fast DDS 2.9.1 trips new-delete-type-mismatch inside itself (README, "Dependencies"). It also
+# Sanitizer build: Fast DDS 2.9.1 trips new-delete-type-mismatch inside itself (docs/dependencies.md). It also
 # leaves its type-object singletons to the OS at exit: the debug test preset sets LSAN_OPTIONS to
 # tests/lsan.supp (one ENVIRONMENT list entry is all gtest_discover_tests passes through).
 set(test_env "ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=1")

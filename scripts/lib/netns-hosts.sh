@@ -83,7 +83,7 @@ netns_prepare() {
         apt-get install -y --no-install-recommends nftables >>/tmp/skyweave-apt.log 2>&1; } ||
       { tail -n 20 /tmp/skyweave-apt.log >&2; die "apt-get install nftables failed"; }
   fi
-  # The sanitizer build's processes (README, "Dependencies"); the test preset sets the same.
+  # The sanitizer build's processes (docs/dependencies.md); the test preset sets the same.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=1}
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp}
   # No XML profile of the caller's may change the transport or the discovery.

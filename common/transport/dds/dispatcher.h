@@ -4,9 +4,9 @@
 // A sample is handled on the listener thread that took it when the role is free and nothing waits
 // in the inbox before it; otherwise it is queued and the role's own thread handles it. Handing
 // each sample to another thread costs a wake-up per hop, which on a 2-core machine is most of a
-// lockstep slot (README "The swarm over Fast DDS"). A sample delivered while the role runs on
-// the same thread (a role's write to its own reader: proposals, ready) is queued, never handled
-// re-entrantly.
+// lockstep slot (docs/performance.md "The swarm over Fast DDS"). A sample delivered while the role
+// runs on the same thread (a role's write to its own reader: proposals, ready) is queued, never
+// handled re-entrantly.
 #pragma once
 
 #include <atomic>

@@ -1,4 +1,4 @@
-// dds.discovery hubs (README "Hundreds of UAV processes"): one host, no multicast, and each
+// dds.discovery hubs (docs/performance.md): one host, no multicast, and each
 // process announcing itself only to the participants it shares a topic with. A fixed participant
 // id gives fixed discovery and data ports (the RTPS port mapping: participant p of domain d
 // listens for discovery on 7400 + 250 d + 10 + 2 p, for data on 7400 + 250 d + 11 + 2 p), so each
