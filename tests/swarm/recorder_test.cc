@@ -177,9 +177,13 @@ TEST(Recorder, SwarmWaitsForTheExtraReaderAndNamesItWhenNoneComes) {
       swarm_args(dir / "swarm", "lonely-" + std::to_string(::getpid())) + " --discovery-timeout 3");
   EXPECT_EQ(swarm.exit_code, 1) << swarm.output;
   // No process announced itself: each waits for the reader that is not there, the launcher too,
-  // which says so.
-  EXPECT_NE(swarm.output.find("launcher unmatched: skyweave/ready has 0 of 1 extra readers"),
-            std::string::npos)
+  // which says so among its unmatched endpoints (on a slow machine others may still be listed
+  // before it: the roles' own endpoints are not all matched after 3 s).
+  const auto launcher = swarm.output.find("launcher unmatched: ");
+  ASSERT_NE(launcher, std::string::npos) << swarm.output;
+  const std::string unmatched =
+      swarm.output.substr(launcher, swarm.output.find(" (logs in", launcher) - launcher);
+  EXPECT_NE(unmatched.find("skyweave/ready has 0 of 1 extra readers"), std::string::npos)
       << swarm.output;
   EXPECT_FALSE(fs::exists(dir / "swarm" / "slots.csv") &&
                read_file(dir / "swarm" / "slots.csv").find("\n0,0,") != std::string::npos)
