@@ -14,7 +14,9 @@ x-role: &role
   image: ${IMAGE:-skyweave:latest}
   entrypoint: ["/opt/skyweave/docker/role.sh"]
   networks: [skyweave]
-  volumes: ["runs:/runs"]
+  # CERTS: a folder of scripts/make-certs.sh on the host, read-only at /certs, for DDS Security;
+  # empty: docker/no-certs (nothing in it) and no security.
+  volumes: ["runs:/runs", "${CERTS:-./docker/no-certs}:/certs:ro"]
   # The discovery service starts first (its name must resolve); unused, it exits at once.
   depends_on: [discovery]
   environment: &settings
@@ -25,6 +27,7 @@ x-role: &role
     SETS: ${SETS:-}
     POLICY: ${POLICY:-hover}
     DISCOVERY_SERVER: ${DISCOVERY_SERVER:-}
+    CERTS: ${CERTS:-}
     SPDLOG_LEVEL: ${SPDLOG_LEVEL:-info}
 
 services:
@@ -52,7 +55,7 @@ services:
     entrypoint: ["/opt/skyweave/docker/role.sh"]
     command: ["discovery"]
     networks: [skyweave]
-    volumes: ["runs:/runs"]
+    volumes: ["runs:/runs", "${CERTS:-./docker/no-certs}:/certs:ro"]
     environment: *settings
 
 networks:

@@ -32,6 +32,14 @@ case ${DISCOVERY_SERVER-} in
   *) fail "DISCOVERY_SERVER='$DISCOVERY_SERVER' is not HOST:PORT (or empty: simple discovery)" ;;
 esac
 run_dir=/runs/$RUN_ID
+# DDS Security: the host's CERTS folder is mounted at /certs (docker-compose.yml).
+if [ -n "${CERTS-}" ]; then
+  [ -f /certs/ca.pem ] && [ -f /certs/governance.p7s ] ||
+    fail "CERTS='$CERTS' holds no ca.pem and governance.p7s at /certs (make it with scripts/make-certs.sh DIR UAVS)"
+  # Debian's fast-discovery-server has no credentials: secure roles would never authenticate it.
+  [ -z "${DISCOVERY_SERVER-}" ] ||
+    fail "CERTS with DISCOVERY_SERVER='$DISCOVERY_SERVER': the discovery service runs without DDS Security, so secure roles cannot use it; leave DISCOVERY_SERVER empty (simple discovery)"
+fi
 
 # The options of every role: SETS is KEY=VALUE words, each one --set (split at spaces, no globbing,
 # so a YAML list such as uavs.start=[[100,100],[200,200]] stays one word). Containers share no
@@ -39,6 +47,7 @@ run_dir=/runs/$RUN_ID
 set -f
 common="--config $CONFIG --run-id $RUN_ID --episodes $EPISODES --set uavs.count=$UAVS"
 common="$common --set dds.transport=udp --set dds.discovery_server='${DISCOVERY_SERVER-}'"
+[ -z "${CERTS-}" ] || common="$common --set dds.security.dir=/certs"
 for kv in ${SETS-}; do
   case $kv in
     ?*=*) common="$common --set $kv" ;;

@@ -53,7 +53,8 @@ nlohmann::ordered_json invocation_json(const Config& config, const RunRecord& r)
                 {"discovery_server", text_or_null(config.dds.discovery_server)},
                 {"profile_file",
                  text_or_null(profile.empty() ? "" : std::filesystem::absolute(profile).string())},
-                {"profiles_env", text_or_null(env_profiles ? env_profiles : "")}};
+                {"profiles_env", text_or_null(env_profiles ? env_profiles : "")},
+                {"security_dir", text_or_null(config.dds.security_dir)}};
   } else {
     j["dds"] = nullptr;
   }

@@ -5,7 +5,10 @@
 # compared byte for byte with `skyweave sim` of the same options. Run by the test suite (ctest
 # -R compose_smoke); as root, as the suite is.
 #
-#   scripts/compose-smoke.sh
+#   scripts/compose-smoke.sh [--secure]
+#
+# --secure: the same run under DDS Security, its folder made by scripts/make-certs.sh and given to
+# docker-compose as CERTS (docs/deployment.md); the run directory's run.json must name /certs.
 #
 # Installs docker.io, docker-compose, debootstrap and iproute2 (ip netns) if missing. Touches
 # nothing of the host's network namespace (the daemon's bridges live in its own) and leaves nothing
@@ -21,6 +24,12 @@ die() {
   say "FAILED: $*"
   exit 1
 }
+secure=0
+case ${1:-} in
+  '') ;;
+  --secure) secure=1 ;;
+  *) echo "usage: scripts/compose-smoke.sh [--secure]" >&2; exit 2 ;;
+esac
 [[ $(id -u) == 0 ]] || die "needs root (apt-get, ip netns, dockerd)"
 
 # --- the packages ---------------------------------------------------------------------------
@@ -151,7 +160,13 @@ say "image built in $((SECONDS - t)) s"
 uavs=3 episodes=2 run_id=smoke-$$
 sets="learn.algo=bo_maddpg seed=1"
 export COMPOSE_PROJECT_NAME=skyweave UAVS=$uavs EPISODES=$episodes RUN_ID=$run_id SETS=$sets \
-  POLICY=hover CONFIG=/opt/skyweave/configs/paper.yaml DISCOVERY_SERVER= IMAGE=skyweave:latest
+  POLICY=hover CONFIG=/opt/skyweave/configs/paper.yaml DISCOVERY_SERVER= IMAGE=skyweave:latest \
+  CERTS=
+if ((secure)); then
+  scripts/make-certs.sh "$tmp/certs" "$uavs" 2>/dev/null || die "scripts/make-certs.sh failed"
+  export CERTS=$tmp/certs
+  say "DDS Security: certificates of $uavs UAVs in $CERTS"
+fi
 t=$SECONDS
 timeout 600 docker-compose up --no-color --scale uav=$uavs >"$tmp/up.log" 2>&1 ||
   { tail -n 30 "$tmp/up.log" >&2; die "docker-compose up failed or took over 600 s"; }
@@ -180,4 +195,8 @@ for f in episodes.csv slots.csv checkpoints/checkpoint.bin; do
   cmp "$tmp/sim-run/$f" "$tmp/compose-run/$f" >&2 ||
     die "$f of docker-compose differs from skyweave sim with the same options"
 done
+if ((secure)); then
+  grep -q '"security_dir": "/certs"' "$tmp/compose-run/run.json" ||
+    die "the compose run's run.json names no dds.security.dir /certs: it did not run secured"
+fi
 say "episodes.csv, slots.csv and the checkpoint equal skyweave sim's ($(($(wc -l <"$tmp/compose-run/slots.csv") - 1)) slot rows)"

@@ -8,8 +8,9 @@
 # DIR/ca.pem (the identity and permissions CA; ca.key stays beside it: keep it to itself),
 # DIR/governance.p7s, and per role ROLE.pem, ROLE.key, ROLE.permissions.p7s. A role's certificate
 # names it (CN=uav 3) and its permissions let it publish and subscribe exactly the topics its
-# role uses (common/transport/topology.cc) and the benchmarks' topics, on any domain and
-# partition. The governance admits
+# role uses (common/transport/topology.cc) and the benchmarks' topics, on any domain; what a UAV
+# writes in its own name (action, status, proposal, experience) UAV i may publish only in its own
+# partition "from uav i", every other topic in any partition. The governance admits
 # authenticated participants only and encrypts discovery, liveliness and data. ECDSA P-256,
 # valid 10 years. Making a folder again replaces its files.
 set -euo pipefail
@@ -64,7 +65,23 @@ topics() {
   for t in "$@"; do echo "          <topic>skyweave/$t</topic>"; done
   echo "          <topic>skyweave/bench/*</topic>"
 }
-permissions() {  # ROLE FILE "PUBLISHED" "SUBSCRIBED"
+# An allow rule of its own for publishing the topics $1 in partition $2 only. Its own, and ahead
+# of the role's other rule: Fast DDS checks a writer against the first rule that names its topic,
+# and a writer's partitions against every publish element of that rule (a "*" beside it would
+# admit any partition).
+own_partition_rule() {
+  [[ -z $1 ]] && return
+  echo "      <allow_rule>"
+  echo "        <domains><id_range><min>0</min><max>232</max></id_range></domains>"
+  echo "        <publish>"
+  echo "          <topics>"
+  for t in $1; do echo "            <topic>skyweave/$t</topic>"; done
+  echo "          </topics>"
+  echo "          <partitions><partition>$2</partition></partitions>"
+  echo "        </publish>"
+  echo "      </allow_rule>"
+}
+permissions() {  # ROLE FILE "PUBLISHED" "SUBSCRIBED" ["PUBLISHED FROM ITS OWN PARTITION" PARTITION]
   cat >"$2.permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
@@ -72,6 +89,7 @@ permissions() {  # ROLE FILE "PUBLISHED" "SUBSCRIBED"
     <grant name="$2">
       <subject_name>CN=$1</subject_name>
       <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2099-01-01T00:00:00</not_after></validity>
+$(own_partition_rule "${5:-}" "${6:-}")
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
         <publish>
@@ -95,22 +113,22 @@ EOF
   sign "$2.permissions.xml" "$2.permissions.p7s"
 }
 
-role() {  # ROLE "PUBLISHED" "SUBSCRIBED"
+role() {  # ROLE "PUBLISHED" "SUBSCRIBED" ["PUBLISHED FROM ITS OWN PARTITION" PARTITION]
   local file=${1// /-}
   key "$file.key"
   openssl req -new -key "$file.key" -subj "/CN=$1" -out "$file.csr"
   openssl x509 -req -in "$file.csr" -CA ca.pem -CAkey ca.key -CAcreateserial -days 3650 -sha256 \
     -out "$file.pem" 2>/dev/null
   rm -f "$file.csr"
-  permissions "$1" "$file" "$2" "$3"
+  permissions "$1" "$file" "$2" "$3" "${4:-}" "${5:-}"
 }
 
 role env "slot observation metrics ready" "action formation ready"
 role bs "formation policy metrics ready" "slot status experience ready"
 role launcher "ready" "metrics ready"
 for ((i = 1; i <= uavs; i++)); do
-  role "uav $i" "action status proposal experience metrics ready" \
-    "slot observation formation policy proposal ready"
+  role "uav $i" "metrics ready" "slot observation formation policy proposal ready" \
+    "action status proposal experience" "from uav $i"
 done
 # The round trip of `skyweave bench dds-pingpong` (and of bench swarm's RTT figure).
 role pinger "" ""

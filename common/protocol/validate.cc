@@ -161,7 +161,9 @@ Rejection validate(const msg::Metrics& m, const SampleRules& r) {
   const Scenario& sc = *r.scenario;
   if (m.run_id() != r.run_id) return "wrong_run";
   const auto kind = m.kind();
-  if (static_cast<int>(kind) > msg::MetricsKind::EVAL_SLOT) return "out_of_range";
+  if (static_cast<std::uint32_t>(kind) > static_cast<std::uint32_t>(msg::MetricsKind::EVAL_SLOT)) {
+    return "out_of_range";
+  }
   if (kind != msg::MetricsKind::FINAL && m.source() != "env") return "wrong_source";
   if (kind == msg::MetricsKind::SLOT || kind == msg::MetricsKind::EVAL_SLOT) {
     // Every UAV's row of each slot, in id order: rows of whole slots only.

@@ -1,5 +1,7 @@
 #include "common/transport/topology.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <stdexcept>
 #include <variant>
@@ -70,8 +72,16 @@ int addressee(const Message& m) {
       m);
 }
 
+std::string write_partition_of_uav(int id) { return "from " + uav_name(id); }
+
 std::string read_partition(const Participant& reader, Topic t) {
+  if (uav_written(t)) return "from uav *";
   return addressed(t) && reader.uav > 0 ? uav_name(reader.uav) : std::string();
+}
+
+bool partitions_match(const std::string& writer, const std::string& reader) {
+  return writer == reader || fnmatch(reader.c_str(), writer.c_str(), 0) == 0 ||
+         fnmatch(writer.c_str(), reader.c_str(), 0) == 0;
 }
 
 std::string ready_hub(const std::vector<Participant>& all) {
@@ -96,6 +106,13 @@ std::vector<Route> write_routes(const std::vector<Participant>& all, const std::
   if (me == all.end() || !(me->publishes & topic_bit(t))) return {};
   if (t == Topic::kReady && !ready_hub(all).empty()) {
     return {Route{self == kHub ? kFromHub : kToHub, expected_readers(all, self, t), 0}};
+  }
+  if (uav_written(t)) {
+    if (me->uav <= 0) {
+      throw std::invalid_argument("topology: '" + self + "' writes " + topic_name(t) +
+                                  " but is no UAV (Participant::uav is 0)");
+    }
+    return {Route{write_partition_of_uav(me->uav), expected_readers(all, self, t), 0}};
   }
   if (!addressed(t)) return {Route{"", expected_readers(all, self, t), 0}};
   std::vector<Route> routes;

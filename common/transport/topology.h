@@ -40,8 +40,21 @@ constexpr TopicSet kAddressedTopics = topic_bit(Topic::kObservation) | topic_bit
 inline bool addressed(Topic t) { return (kAddressedTopics & topic_bit(t)) != 0; }
 // The UAV a sample of an addressed topic is for (its key); 0 for any other sample.
 int addressee(const Message& m);
-// "" (the default partition) for everything but a UAV's addressed topics.
+// What a UAV writes in its own name: its actions, status, proposals and experience. Each UAV
+// writes them into a partition of its own ("from uav 3") and every reader reads them from all
+// ("from uav *"), so a reader gets what it got before; under DDS Security the permissions let UAV
+// i's certificate publish them in its partition alone (scripts/make-certs.sh), and its access
+// control refuses another UAV's writer there.
+constexpr TopicSet kUavWrittenTopics = topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) |
+                                       topic_bit(Topic::kProposal) | topic_bit(Topic::kExperience);
+inline bool uav_written(Topic t) { return (kUavWrittenTopics & topic_bit(t)) != 0; }
+// The partition UAV `id` writes them into.
+std::string write_partition_of_uav(int id);
+// "" (the default partition) for everything but a UAV's addressed topics and what UAVs write.
 std::string read_partition(const Participant& reader, Topic t);
+// Whether a writer in `writer`'s partition and a reader in `reader`'s match (DDS partition names
+// may hold wildcards, either side).
+bool partitions_match(const std::string& writer, const std::string& reader);
 
 // skyweave/ready goes through the launcher when the run has one: every process announces itself
 // to the launcher alone (partition "ready to launcher") and the launcher, once it heard everyone,
@@ -59,7 +72,8 @@ struct Route {
   int readers = 0;
   int uav = 0;
 };
-// Empty unless `self` publishes `t`.
+// Empty unless `self` publishes `t`. Throws std::invalid_argument if `self` writes what UAVs
+// write (kUavWrittenTopics) without being one.
 std::vector<Route> write_routes(const std::vector<Participant>& all, const std::string& self,
                                 Topic t);
 

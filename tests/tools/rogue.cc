@@ -7,10 +7,17 @@
 // observation of UAV 1 for the next slot, and the env's metrics (slot rows, an episode row and
 // the final figures, whose arrival would end the run); then it leaves.
 //
-// `--as ROLE` (a secure run, its certificate ROLE's from dds.security.dir): it is that role's
-// participant instead, and publishes only what the role's permissions allow: at that slot an
+// It writes what UAVs write from UAV 1's partition (topology.h kUavWrittenTopics), as UAV 1 would.
+//
+// `--join`: it joins a run under way, starting once its endpoints matched (the launcher answers
+// the Ready of the run's processes only).
+//
+// `--as 'uav K'` (a secure run, its certificate uav-K's from dds.security.dir): it is that UAV's
+// participant instead, writing from UAV K's partition (or `--partition-of ID`'s, which the
+// permissions refuse), and publishes only what the role's permissions allow: at that slot an
 // action and a status of UAV 1 (an impostor with UAV 2's certificate).
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "common/app/role_process.h"
@@ -137,7 +144,13 @@ int main(int argc, char** argv) {
   app.add_option("--at-slot", at_slot, "slot of episode 0 at which to publish");
   std::string as;
   app.add_option("--as", as,
-                 "be this role's participant (its certificate) and forge UAV 1's action");
+                 "be this UAV's participant ('uav K', its certificate) and forge UAV 1's action");
+  bool join = false;
+  app.add_flag("--join", join,
+               "join a run under way: start once matched, without the run's Ready exchange");
+  int partition_of = 0;
+  app.add_option("--partition-of", partition_of,
+                 "with --as: write from this UAV's partition instead of its own");
   try {
     app.parse(argc, argv);
     const Config config = load_config(args.config_path, args.sets);
@@ -158,15 +171,20 @@ int main(int argc, char** argv) {
                         {"bs", ready, topic_bit(Topic::kStatus) | ready},
                         {"uav 1", ready, topic_bit(Topic::kObservation) | ready, 1},
                         {"launcher", ready, topic_bit(Topic::kMetrics) | ready},
-                        {"rogue", forged | ready, topic_bit(Topic::kSlot) | ready}};
+                        {"rogue", forged | ready, topic_bit(Topic::kSlot) | ready, 1}};
     if (!as.empty()) {
+      int own = 0;
+      if (std::sscanf(as.c_str(), "uav %d", &own) != 1 || own < 1) {
+        throw std::invalid_argument("--as must name a UAV ('uav K'), not '" + as + "'");
+      }
       options.topology = {
           {"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
           {"bs", ready, topic_bit(Topic::kStatus) | ready},
           {"launcher", ready, ready},
           {as, topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) | ready,
-           topic_bit(Topic::kSlot) | ready}};
+           topic_bit(Topic::kSlot) | ready, partition_of > 0 ? partition_of : own}};
     }
+    options.join_running = join;
     options.dds = config.dds;
     options.discovery_timeout_s = args.discovery_timeout_s;
     run_role_over_dds(rogue, options);

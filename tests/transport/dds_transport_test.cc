@@ -35,7 +35,7 @@ using Clock = std::chrono::steady_clock;
 std::vector<Participant> two_participants() {
   const TopicSet ready = topic_bit(Topic::kReady);
   return {{"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
-          {"uav 1", topic_bit(Topic::kAction) | ready, topic_bit(Topic::kSlot) | ready}};
+          {"uav 1", topic_bit(Topic::kAction) | ready, topic_bit(Topic::kSlot) | ready, 1}};
 }
 
 // Parallel test processes (ctest -j) get different domains, and each test its own run id.

@@ -24,7 +24,7 @@ TEST(Topology, EachUavReadsItsObservationsAndPoliciesInItsOwnPartition) {
     EXPECT_EQ(read_partition(uav, Topic::kObservation), "uav " + std::to_string(id));
     EXPECT_EQ(read_partition(uav, Topic::kPolicy), "uav " + std::to_string(id));
     EXPECT_EQ(read_partition(uav, Topic::kSlot), "");
-    EXPECT_EQ(read_partition(uav, Topic::kProposal), "");
+    EXPECT_EQ(read_partition(uav, Topic::kProposal), "from uav *");
   }
   EXPECT_EQ(find(all, "env").uav, 0);
 
@@ -46,6 +46,38 @@ TEST(Topology, EachUavReadsItsObservationsAndPoliciesInItsOwnPartition) {
   EXPECT_EQ(slot[0].readers, 4);
   EXPECT_EQ(slot[0].uav, 0);
   EXPECT_TRUE(write_routes(all, "uav 1", Topic::kObservation).empty());  // it publishes none
+}
+
+TEST(Topology, EachUavWritesInItsOwnNameFromAPartitionOfItsOwnThatEveryReaderReads) {
+  const auto all = swarm_topology(3, TopicUse{true, true, true});
+  for (const Topic t : {Topic::kAction, Topic::kStatus, Topic::kProposal, Topic::kExperience}) {
+    SCOPED_TRACE(topic_name(t));
+    for (int id = 1; id <= 3; ++id) {
+      const std::vector<Route> routes = write_routes(all, uav_name(id), t);
+      ASSERT_EQ(routes.size(), 1U);
+      EXPECT_EQ(routes[0].partition, "from uav " + std::to_string(id));
+      EXPECT_EQ(routes[0].uav, 0);
+    }
+    // Its readers: the env (action), the BS (status, experience), the other UAVs (proposal).
+    EXPECT_EQ(write_routes(all, "uav 2", t)[0].readers, t == Topic::kProposal ? 2 : 1);
+    for (const auto& reader : all) {
+      if (!(reader.subscribes & topic_bit(t))) continue;
+      EXPECT_EQ(read_partition(reader, t), "from uav *") << reader.name;
+      for (int id = 1; id <= 3; ++id) {
+        EXPECT_TRUE(partitions_match(write_partition_of_uav(id), read_partition(reader, t)));
+      }
+    }
+  }
+  // Nothing else a UAV writes or reads lands in those partitions, and they are not UAV i's own.
+  EXPECT_FALSE(partitions_match("uav 1", "from uav *"));
+  EXPECT_FALSE(partitions_match("from uav 1", "uav 1"));
+  EXPECT_FALSE(partitions_match("from uav 1", ""));
+  EXPECT_TRUE(partitions_match("from uav 12", "from uav *"));
+  EXPECT_FALSE(partitions_match("from uav 1", "from uav 2"));
+  // Only a UAV writes them: a participant that is none is a mistake of the topology.
+  const std::vector<Participant> wrong = {{"env", 0, topic_bit(Topic::kAction)},
+                                          {"monitor", topic_bit(Topic::kAction), 0}};
+  EXPECT_THROW(write_routes(wrong, "monitor", Topic::kAction), std::invalid_argument);
 }
 
 TEST(Topology, AReaderOutsideTheUavPartitionsGetsACatchAllWriter) {

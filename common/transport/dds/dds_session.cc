@@ -304,7 +304,15 @@ DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& top
   auto matched = std::make_unique<MatchedReaderSet>();
   fdds::DataWriter* writer = publisher->create_datawriter(
       impl_->topic(kind, topic), qos, matched.get(), fdds::StatusMask::publication_matched());
-  if (writer == nullptr) throw std::runtime_error("dds: cannot create a writer on " + topic);
+  if (writer == nullptr) {
+    // Under DDS Security the usual cause: the participant's permissions do not grant the topic
+    // in that partition (access control refuses the writer).
+    throw std::runtime_error(
+        "dds: cannot create a writer on " + topic + " in partition '" + partition + "'" +
+        (impl_->dds.security_dir.empty()
+             ? std::string()
+             : " (DDS Security: do this participant's permissions allow it?)"));
+  }
   impl_->writers.push_back({writer, kind, topic, std::move(matched)});
   return static_cast<EndpointId>(impl_->writers.size() - 1);
 }

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "common/io/summary.h"
@@ -265,7 +266,8 @@ class Runner {
       // not stand in for a process of the run that has not matched yet.
       int own = 0;
       for (const auto& o : outlets_.of(t)) {
-        const int self_match = readers_[k] >= 0 && o.route.partition == mine ? 1 : 0;
+        const int self_match =
+            readers_[k] >= 0 && partitions_match(o.route.partition, mine) ? 1 : 0;
         own = std::max(own, self_match);
         const auto matched = session_.matched_readers_by_run(o.writer, options_.run_id);
         check(matched.run - self_match, o.route.readers, "readers");
@@ -292,6 +294,20 @@ class Runner {
     }
     bool self_ready = false;
     const auto give_up = SteadyClock::now() + to_duration(options_.discovery_timeout_s);
+    if (options_.join_running) {
+      while (!endpoints_matched(nullptr)) {
+        check_watchdog();
+        if (SteadyClock::now() >= give_up) {
+          std::string unmatched;
+          endpoints_matched(&unmatched);
+          throw std::runtime_error(
+              "discovery: after " + seconds_text(options_.discovery_timeout_s) +
+              " s joining the run, " + options_.self + " unmatched: " + unmatched);
+        }
+        std::this_thread::sleep_for(kMatchPoll);
+      }
+      return;
+    }
     while (!self_ready || !waiting.empty() || !ready_acknowledged(self_ready)) {
       if (!self_ready && (!am_hub || waiting.empty()) && endpoints_matched(nullptr)) {
         msg::Ready ready;

@@ -60,6 +60,10 @@ struct DdsOptions {
   // participant id beyond the topology's, so its ports are new. The dead process's shared-memory
   // ports cannot be taken over: its peers keep them mapped and stop hearing from the new one.
   bool rejoin = false;
+  // A participant that joins a run already under way without being one of its processes (a
+  // monitor, the test suite's rogue): it starts once its own endpoints matched, with no Ready
+  // exchange (the run's launcher answers only the run's processes).
+  bool join_running = false;
   // For latency jitter: roles draw PublishOptions::delay_ms from it; the adapter only holds back.
   std::uint64_t jitter_seed = 0;
   // Called on the role's thread between messages and at least every 100 ms while waiting (also

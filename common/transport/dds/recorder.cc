@@ -43,9 +43,10 @@ using eprosima::fastrtps::types::ReturnCode_t;
 namespace {
 
 // The run's partitions besides the default one (common/transport/topology.h): "uav I" for the
-// addressed topics, "ready to launcher" and "ready from launcher". Patterns, so that one reader
+// addressed topics, "from uav I" for what UAV I writes, "ready to launcher" and "ready from
+// launcher". Patterns, so that one reader
 // per topic takes them all; none matches the default partition, so no sample arrives twice.
-const std::vector<std::string> kRunPartitions = {"uav *", "ready *"};
+const std::vector<std::string> kRunPartitions = {"uav *", "from uav *", "ready *"};
 
 nlohmann::ordered_json number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);

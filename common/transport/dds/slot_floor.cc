@@ -142,10 +142,15 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
           std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", uav_name(i)}));
     }
     EnvSide env_side(env, uavs, kWarmUp + slots);
-    const int action_in = env.add_reader(Topic::kAction, kPrefix + "action", [&](Message&& m) {
-      ++count.actions;
-      env_side.answer(std::get<msg::UavAction>(m).slot(), false);
-    });
+    // What UAVs write comes from a partition per UAV, read with one pattern (topology.h).
+    const Participant reader;
+    const int action_in = env.add_reader(
+        Topic::kAction, kPrefix + "action",
+        [&](Message&& m) {
+          ++count.actions;
+          env_side.answer(std::get<msg::UavAction>(m).slot(), false);
+        },
+        read_partition(reader, Topic::kAction));
     const int formation_in =
         env.add_reader(Topic::kFormation, kPrefix + "formation", [&](Message&& m) {
           ++count.formations;
@@ -157,16 +162,19 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
     const int formation_out = bs.add_writer(Topic::kFormation, kPrefix + "formation");
     std::mutex bs_mutex;
     int statuses_of_slot = 0;
-    const int status_in = bs.add_reader(Topic::kStatus, kPrefix + "status", [&](Message&& m) {
-      ++count.statuses;
-      std::lock_guard lock(bs_mutex);
-      if (++statuses_of_slot < uavs) return;
-      statuses_of_slot = 0;
-      msg::FormationUpdate f;
-      f.run_id("floor");
-      f.slot(std::get<msg::Status>(m).slot());
-      bs.write(formation_out, Message(f));
-    });
+    const int status_in = bs.add_reader(
+        Topic::kStatus, kPrefix + "status",
+        [&](Message&& m) {
+          ++count.statuses;
+          std::lock_guard lock(bs_mutex);
+          if (++statuses_of_slot < uavs) return;
+          statuses_of_slot = 0;
+          msg::FormationUpdate f;
+          f.run_id("floor");
+          f.slot(std::get<msg::Status>(m).slot());
+          bs.write(formation_out, Message(f));
+        },
+        read_partition(reader, Topic::kStatus));
     const int bs_slot_in =
         bs.add_reader(Topic::kSlot, kPrefix + "slot", [&](Message&&) { ++count.slot_starts; });
 
@@ -176,8 +184,9 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
     std::vector<UavEnds> ends;
     for (int i = 1; i <= uavs; ++i) {
       DdsSession& u = *uav[static_cast<std::size_t>(i - 1)];
-      UavEnds e{u.add_writer(Topic::kStatus, kPrefix + "status"),
-                u.add_writer(Topic::kAction, kPrefix + "action"), -1, -1};
+      UavEnds e{u.add_writer(Topic::kStatus, kPrefix + "status", write_partition_of_uav(i)),
+                u.add_writer(Topic::kAction, kPrefix + "action", write_partition_of_uav(i)), -1,
+                -1};
       e.observation_in = u.add_reader(
           Topic::kObservation, kPrefix + "observation",
           [&u, &count, e, i](Message&& m) {

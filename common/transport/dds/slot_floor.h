@@ -5,7 +5,8 @@
 // ping-pong: every sample goes through the transport of `dds.transport`), with this project's QoS
 // and partitions. Per slot: the env writes one observation per UAV, each into its UAV's partition,
 // then skyweave/slot (read by the BS and every UAV), in the env role's order; UAV i answers its
-// observation with a status (to the BS) and an action (to the env); the BS answers the N-th status
+// observation with a status (to the BS) and an action (to the env), both from its own partition
+// ("from uav i", read with the pattern "from uav *"); the BS answers the N-th status
 // with a formation (to the env); the env starts the next slot once it holds N actions and the
 // formation. Every answer is written on the Fast DDS listener thread that took the sample; samples
 // carry only their slot and UAV id; no model, no validation, no metrics. What the swarm costs above
