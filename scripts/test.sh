@@ -13,5 +13,5 @@ scripts/build.sh fuzz
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 ctest --preset debug -j "$(nproc)" "$@" || status=$?
-ctest --preset fuzz "$@" || status=$?
+ctest --preset fuzz "$@" || { rc=$?; ((status)) || status=$rc; }
 exit "$status"

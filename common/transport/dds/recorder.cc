@@ -44,8 +44,8 @@ namespace {
 
 // The run's partitions besides the default one (common/transport/topology.h): "uav I" for the
 // addressed topics, "from uav I" for what UAV I writes, "ready to launcher" and "ready from
-// launcher". Patterns, so that one reader
-// per topic takes them all; none matches the default partition, so no sample arrives twice.
+// launcher". Patterns, so that one reader per topic takes them all; none matches the default
+// partition and none another's partitions, so no sample arrives twice.
 const std::vector<std::string> kRunPartitions = {"uav *", "from uav *", "ready *"};
 
 nlohmann::ordered_json number(double v) {
