@@ -12,6 +12,7 @@
 #include "common/transport/dds/pingpong.h"
 #include "common/transport/dds/slot_floor.h"
 #include "launcher/bench_learn.h"
+#include "launcher/bench_train.h"
 #include "launcher/common_options.h"
 #include "launcher/swarm_run.h"
 
@@ -183,6 +184,7 @@ void add_bench(CLI::App& app, Commands& commands) {
   add_bench_dds_pingpong(*bench, commands);
   add_bench_slot_floor(*bench, commands);
   add_bench_swarm(*bench, commands);
+  add_bench_train(*bench, commands);
   add_bench_maddpg_update(*bench, commands);
 }
 

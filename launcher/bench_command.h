@@ -3,6 +3,7 @@
 //   slot-floor     the DDS floor of a lockstep slot: the slot's message flow over raw Fast DDS
 //   swarm          a lockstep swarm with a scripted policy: slots/s, slot latency, bytes per slot,
 //                  next to the raw round trip measured in the same command
+//   train          (bench_train.h) one training run as sim and as swarm, side by side
 //   maddpg-update  (bench_learn.h) MADDPG updates per second
 #pragma once
 
@@ -33,8 +34,8 @@ struct SwarmBench {
 };
 void bench_swarm(const Config& config, const SwarmBench& options);
 
-// `skyweave bench` on `app` with its subcommands dds-pingpong, slot-floor, swarm and
-// maddpg-update (bench_learn.h).
+// `skyweave bench` on `app` with its subcommands dds-pingpong, slot-floor, swarm, train
+// (bench_train.h) and maddpg-update (bench_learn.h).
 void add_bench(CLI::App& app, Commands& commands);
 
 }  // namespace skyweave

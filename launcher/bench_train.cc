@@ -1,0 +1,136 @@
+#include "launcher/bench_train.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "launcher/common_options.h"
+#include "launcher/sim_run.h"
+#include "launcher/swarm_run.h"
+
+namespace skyweave {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string contents(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+nlohmann::json summary_of(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+// The result files both runs wrote, and whether each is byte-identical in the two.
+nlohmann::ordered_json compare(const fs::path& sim, const fs::path& swarm, bool* identical) {
+  nlohmann::ordered_json files = nlohmann::ordered_json::object();
+  *identical = true;
+  for (const char* f :
+       {"episodes.csv", "slots.csv", "eval.csv", "decisions.csv", "checkpoints/checkpoint.bin"}) {
+    const bool in_sim = fs::exists(sim / f), in_swarm = fs::exists(swarm / f);
+    if (!in_sim && !in_swarm) continue;
+    const bool same = in_sim && in_swarm && contents(sim / f) == contents(swarm / f);
+    files[f] = same;
+    *identical = *identical && same;
+  }
+  return files;
+}
+
+}  // namespace
+
+void bench_train(const Config& base, const TrainBench& o) {
+  if (base.learn.algo == Algo::kNone) {
+    throw std::invalid_argument(
+        "bench train: learn.algo is none, so nothing trains; set learn.algo (e.g. --set "
+        "learn.algo=bo_maddpg)");
+  }
+  Config config = base;
+  config.scenario.uavs.count = o.uavs;
+  if (static_cast<int>(config.scenario.uavs.start.size()) != o.uavs) {
+    config.scenario.uavs.start.assign(o.uavs, config.scenario.bs.position);
+  }
+  config.clock.mode = ClockMode::kLockstep;  // only lockstep runs are identical to sim
+
+  const bool temporary = o.out_dir.empty();
+  const fs::path dir =
+      temporary ? fs::temp_directory_path() / ("skyweave-bench-train-" + std::to_string(::getpid()))
+                : fs::path(o.out_dir);
+  fs::remove_all(dir / "sim");
+  fs::remove_all(dir / "swarm");
+  SimOptions sim;
+  sim.episodes = o.episodes;
+  sim.out_dir = (dir / "sim").string();
+  run_sim(config, sim);
+  SwarmOptions swarm;
+  swarm.episodes = o.episodes;
+  swarm.out_dir = (dir / "swarm").string();
+  swarm.discovery_timeout_s = 120.0;
+  swarm.restart_on_failure = o.restart_on_failure;
+  run_swarm(config, swarm);
+
+  const auto s = summary_of(dir / "sim"), w = summary_of(dir / "swarm");
+  const double sim_rate = s["slots_per_s"].get<double>();
+  const double swarm_rate = w["slots_per_s"].get<double>();
+  const double slots = std::round(sim_rate * s["wall_s"].get<double>());
+  const double stepping_s = w["stepping_s"].is_number() ? w["stepping_s"].get<double>() : 0.0;
+  bool identical = false;
+  const auto files = compare(dir / "sim", dir / "swarm", &identical);
+  nlohmann::ordered_json j{
+      {"bench", "train"},
+      {"algo", algo_name(config.learn.algo)},
+      {"uavs", o.uavs},
+      {"episodes", o.episodes},
+      {"slots", slots},
+      {"sim_slots_per_s", sim_rate},
+      {"swarm_slots_per_s", swarm_rate},
+      {"swarm_over_sim", sim_rate > 0 ? swarm_rate / sim_rate : 0.0},
+      // Without the swarm's start-up (discovery) and end.
+      {"swarm_stepping_slots_per_s", stepping_s > 0 ? slots / stepping_s : 0.0},
+      {"sim_wall_s", s["wall_s"]},
+      {"swarm_wall_s", w["wall_s"]},
+      {"restart", o.restart_on_failure ? "on-failure" : "never"},
+      {"identical", identical},
+      {"files", files}};
+  std::cout << j.dump() << std::endl;
+  if (temporary) fs::remove_all(dir);
+}
+
+void add_bench_train(CLI::App& bench, Commands& commands) {
+  struct Args {
+    ConfigArgs config;
+    TrainBench train;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = bench.add_subcommand(
+      "train", "one training run as sim and as swarm: both slots/s, their ratio, same results");
+  add_config_options(*cmd, a->config, "scenario YAML", "override a config key");
+  cmd->add_option("--uavs", a->train.uavs, "UAVs (UAV processes of the swarm)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--episodes", a->train.episodes, "training episodes")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", a->train.out_dir, "keep both run directories here (sim/, swarm/)");
+  cmd->add_option_function<std::string>(
+         "--restart",
+         [a](const std::string& v) { a->train.restart_on_failure = v == "on-failure"; },
+         "the swarm's --restart (on-failure journals every role's events)")
+      ->check(CLI::IsMember({"on-failure", "never"}))
+      ->default_str("on-failure");
+  commands.add(cmd, [a] {
+    bench_train(read_config(a->config), a->train);
+    return 0;
+  });
+}
+
+}  // namespace skyweave
