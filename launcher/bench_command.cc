@@ -164,12 +164,9 @@ void add_bench_swarm(CLI::App& bench, Commands& commands) {
   cmd->add_option("--slots", a->swarm.slots, "slots to step")->check(CLI::PositiveNumber);
   add_policy_option(*cmd, a->swarm.policy);
   cmd->add_option("--out", a->swarm.out_dir, "keep the run directory here");
-  cmd->add_option_function<std::string>(
-         "--restart",
-         [a](const std::string& v) { a->swarm.restart_on_failure = v == "on-failure"; },
-         "as swarm --restart: on-failure journals every role's events (their cost is measured)")
-      ->check(CLI::IsMember({"on-failure", "never"}))
-      ->default_str("on-failure");
+  add_restart_option(
+      *cmd, a->swarm.restart_on_failure,
+      "as swarm --restart: on-failure journals every role's events (their cost is measured)");
   commands.add(cmd, [a] {
     bench_swarm(read_config(a->config), a->swarm);
     return 0;

@@ -121,12 +121,8 @@ void add_bench_train(CLI::App& bench, Commands& commands) {
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--episodes", a->train.episodes, "training episodes")->check(CLI::PositiveNumber);
   cmd->add_option("--out", a->train.out_dir, "keep both run directories here (sim/, swarm/)");
-  cmd->add_option_function<std::string>(
-         "--restart",
-         [a](const std::string& v) { a->train.restart_on_failure = v == "on-failure"; },
-         "the swarm's --restart (on-failure journals every role's events)")
-      ->check(CLI::IsMember({"on-failure", "never"}))
-      ->default_str("on-failure");
+  add_restart_option(*cmd, a->train.restart_on_failure,
+                     "the swarm's --restart (on-failure journals every role's events)");
   commands.add(cmd, [a] {
     bench_train(read_config(a->config), a->train);
     return 0;

@@ -43,6 +43,15 @@ void add_discovery_timeout_option(CLI::App& cmd, double& seconds) {
   cmd.add_option("--discovery-timeout", seconds, "seconds to wait for every process to be ready");
 }
 
+void add_restart_option(CLI::App& cmd, bool& restart_on_failure, const std::string& help) {
+  cmd.add_option_function<std::string>(
+         "--restart",
+         [&restart_on_failure](const std::string& v) { restart_on_failure = v == "on-failure"; },
+         help)
+      ->check(CLI::IsMember({"on-failure", "never"}))
+      ->default_str("on-failure");
+}
+
 Config read_config(const ConfigArgs& a) {
   if (a.path.empty()) return parse_config("{}", "<defaults>", a.sets);
   return load_config(a.path, a.sets);

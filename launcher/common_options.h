@@ -41,6 +41,9 @@ void add_run_options(CLI::App& cmd, RunArgs& a);
 void add_policy_option(CLI::App& cmd, std::string& policy);
 // --discovery-timeout: the processes of swarm and collect.
 void add_discovery_timeout_option(CLI::App& cmd, double& seconds);
+// --restart on-failure|never (default on-failure) of swarm, bench swarm and bench train: whether
+// a role process that dies is started again; `help` says what it means for the command.
+void add_restart_option(CLI::App& cmd, bool& restart_on_failure, const std::string& help);
 
 // The configuration: the defaults or a.path, with a.sets applied. Throws ConfigError.
 Config read_config(const ConfigArgs& a);

@@ -267,13 +267,9 @@ void add_swarm(CLI::App& app, Commands& commands) {
                   "Fast DDS XML profiles file, passed to every process");
   cmd->add_option("--run-id", a->swarm.run_id, "run id (default: swarm-PID-MILLISECONDS)");
   add_discovery_timeout_option(*cmd, a->swarm.discovery_timeout_s);
-  cmd->add_option_function<std::string>(
-         "--restart",
-         [a](const std::string& v) { a->swarm.restart_on_failure = v == "on-failure"; },
-         "on-failure: a role process that dies is started again and continues where it died "
-         "(from its journal, DIR/journal); never: its death stops the run")
-      ->check(CLI::IsMember({"on-failure", "never"}))
-      ->default_str("on-failure");
+  add_restart_option(*cmd, a->swarm.restart_on_failure,
+                     "on-failure: a role process that dies is started again and continues where "
+                     "it died (from its journal, DIR/journal); never: its death stops the run");
   cmd->add_option("--restart-limit", a->swarm.restart_limit,
                   "deaths in a row of one process at one slot before the run stops")
       ->check(CLI::PositiveNumber)

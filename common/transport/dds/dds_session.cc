@@ -89,8 +89,9 @@ std::optional<std::string> certified_role(const eprosima::fastrtps::rtps::Identi
   return std::nullopt;
 }
 
-// The user data of every participant discovered, by GUID prefix: a matched reader's GUID prefix is
-// its participant's, so the start-up barrier can tell the run's own readers from a recorder's.
+// What every participant discovered claims in its user data (parse_claim), by GUID prefix: a
+// matched reader's GUID prefix is its participant's, so the start-up barrier can tell the run's
+// own readers from a recorder's, and the writer binding who wrote a sample.
 class ParticipantDirectory : public fdds::DomainParticipantListener {
  public:
   void on_participant_discovery(
@@ -102,7 +103,7 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
     if (info.status == Info::DISCOVERED_PARTICIPANT ||
         info.status == Info::CHANGED_QOS_PARTICIPANT) {
       const auto& bytes = data.m_userData.data_vec();
-      std::string text(bytes.begin(), bytes.end());
+      const std::string text(bytes.begin(), bytes.end());
       std::optional<ParticipantClaim> claim = parse_claim(text);
       // Under DDS Security the role is the one its certificate names (authenticated before any
       // of its samples can arrive), not what its user data says.
@@ -117,9 +118,7 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
                                 : std::chrono::steady_clock::now();
       }
       claims_[data.m_guid.guidPrefix] = std::move(claim);
-      user_data_[data.m_guid.guidPrefix] = std::move(text);
     } else {
-      user_data_.erase(data.m_guid.guidPrefix);
       claims_.erase(data.m_guid.guidPrefix);
     }
   }
@@ -132,17 +131,19 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
     return it->second;
   }
 
-  // nullopt: not discovered (yet).
-  std::optional<std::string> user_data(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) const {
+  // Whether the participant claims to be a process of `run_id`; nullopt: not discovered (yet).
+  std::optional<bool> of_run(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix,
+                             const std::string& run_id) const {
     std::lock_guard lock(mutex_);
-    const auto it = user_data_.find(prefix);
-    if (it == user_data_.end()) return std::nullopt;
-    return it->second;
+    const auto it = claims_.find(prefix);
+    if (it == claims_.end()) return std::nullopt;
+    return it->second && it->second->run_id == run_id;
   }
 
  private:
   mutable std::mutex mutex_;
-  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::string> user_data_;
+  // By GUID prefix, every participant discovered: what its user data claims (nullopt: nothing
+  // of a run's process, a recorder say).
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::optional<ParticipantClaim>> claims_;
 };
 
@@ -402,7 +403,6 @@ int DdsSession::matched_readers(EndpointId writer) const {
 DdsSession::MatchedReaders DdsSession::matched_readers_by_run(EndpointId writer,
                                                               const std::string& run_id) const {
   const auto& own = impl_->participant->guid().guidPrefix;
-  const std::string tag = "run_id=" + run_id + ";";
   MatchedReaders counts;
   for (const auto& guid : impl_->writers.at(writer).matched->guids()) {
     const auto& prefix = guid.guidPrefix;
@@ -410,9 +410,9 @@ DdsSession::MatchedReaders DdsSession::matched_readers_by_run(EndpointId writer,
       counts.run += 1;
       continue;
     }
-    const std::optional<std::string> user_data = impl_->directory.user_data(prefix);
-    if (!user_data) continue;
-    (user_data->rfind(tag, 0) == 0 ? counts.run : counts.extra) += 1;
+    const std::optional<bool> of_run = impl_->directory.of_run(prefix, run_id);
+    if (!of_run) continue;
+    (*of_run ? counts.run : counts.extra) += 1;
   }
   return counts;
 }
