@@ -24,15 +24,29 @@ BsRole::BsRole(const Config& config, std::string run_id, int episodes, Checkpoin
       trainer_->restore(resume, "resume checkpoint");
       first_ = {static_cast<std::uint32_t>(trainer_->start().episode), 0};
     }
+    train_episodes_ = trainer_->train_episodes();
+    training_.emplace(*trainer_, config, run_id_);
   }
+}
+
+void BsRole::set_wake(std::function<void()> wake) {
+  if (training_) training_->run_in_background(std::move(wake));
 }
 
 void BsRole::start(Port& out) {
   if (trainer_) publish_policies(out);
 }
 
+std::vector<msg::Policy> BsRole::current_policies() const {
+  std::vector<msg::Policy> out;
+  for (int i = 1; i <= config_.scenario.uavs.count; ++i)
+    out.push_back(trainer_->policy(i, run_id_));
+  return out;
+}
+
 void BsRole::publish_policies(Port& out) {
-  for (int i = 1; i <= config_.scenario.uavs.count; ++i) out.publish(trainer_->policy(i, run_id_));
+  policies_ = current_policies();
+  for (const msg::Policy& p : policies_) out.publish(p);
 }
 
 void BsRole::on_message(const Message& m, Port& out) {
@@ -47,21 +61,51 @@ void BsRole::on_message(const Message& m, Port& out) {
 
 void BsRole::on_experience(const msg::Experience& e, Port& out) {
   if (const Rejection why = validate(e, rules_)) return rejects_.reject(*why);
-  if (auto why = trainer_->accept(e)) return rejects_.reject(*why);
-  while (trainer_->ready()) {
-    const Trainer::Step step = trainer_->step();
-    if (step.sync) publish_policies(out);
-    const int every = config_.learn.checkpoint_every;
-    if (step.episode_end && every > 0 && trainer_->train_episodes() % every == 0) {
-      if (sink_) sink_(trainer_->checkpoint(), trainer_->train_episodes());
-      snapshot_due_ = true;
-    }
-  }
+  training_->submit(e);
+  take_outcomes(out);
   maybe_finish(out);
 }
 
+void BsRole::take_outcomes(Port& out) {
+  for (TrainingWorker::Outcome& o : training_->take()) {
+    train_episodes_ = o.train_episodes;
+    if (o.rejected) {
+      rejects_.reject(*o.rejected);
+      continue;
+    }
+    if (!o.policies.empty()) {
+      policies_ = std::move(o.policies);
+      for (const msg::Policy& p : policies_) out.publish(p);
+    }
+    if (!o.checkpoint.empty()) {
+      if (sink_) sink_(o.checkpoint, o.train_episodes);
+      snapshot_due_ = true;
+    }
+  }
+}
+
+void BsRole::after_replay(Port& out) {
+  if (!training_ || finished_) return;
+  // What the training thread produced during the replay went to the replay's port, and the dead
+  // process may not have sent it: the policies in force go out again.
+  training_->drain();
+  take_outcomes(out);
+  for (const msg::Policy& p : policies_) out.publish(p);
+  maybe_finish(out);
+}
+
+bool BsRole::snapshot_due() const {
+  return snapshot_due_ && training_ && training_->settled() && trainer_->idle();
+}
+
 void BsRole::maybe_finish(Port& out) {
-  if (!run_ended_ || (trainer_ && trainer_->train_episodes() < episodes_)) return;
+  if (!run_ended_ || (trainer_ && train_episodes_ < episodes_)) return;
+  // Every training episode is trained on; what the training thread still does (a report after
+  // the last training slot, to be rejected) ends before its trainer is read.
+  if (training_) {
+    training_->drain();
+    take_outcomes(out);
+  }
   // The final state, unless checkpoints are off (learn.checkpoint_every 0).
   if (trainer_ && sink_ && config_.learn.checkpoint_every > 0) {
     sink_(trainer_->checkpoint(), trainer_->train_episodes());
@@ -148,15 +192,29 @@ bool BsRole::all_reports_of(SlotId id) const {
   return true;
 }
 
-std::optional<TimeNs> BsRole::next_deadline() const {
-  if (finished_ || config_.clock.mode != ClockMode::kRealtime || !current_) return std::nullopt;
+std::optional<TimeNs> BsRole::formation_deadline() const {
+  if (config_.clock.mode != ClockMode::kRealtime || !current_) return std::nullopt;
   if (decided_ && *decided_ >= *current_) return std::nullopt;
   return slot_start_ns_ + static_cast<TimeNs>(config_.clock.slot_ms * 0.5e6);
 }
 
-void BsRole::on_deadline(TimeNs, Port& out) {
+std::optional<TimeNs> BsRole::next_deadline() const {
+  if (finished_) return std::nullopt;
+  // What the training thread produced is due at once.
+  if (training_ && training_->has_outcomes()) return TimeNs{0};
+  return formation_deadline();
+}
+
+void BsRole::on_deadline(TimeNs now, Port& out) {
   snapshot_due_ = false;
-  if (current_ && (!decided_ || *current_ > *decided_)) decide(*current_, out);
+  if (finished_) return;
+  if (training_) {
+    take_outcomes(out);
+    maybe_finish(out);
+    if (finished_) return;
+  }
+  const std::optional<TimeNs> due = formation_deadline();
+  if (due && now >= *due) decide(*current_, out);
 }
 
 void BsRole::decide(SlotId id, Port& out) {
@@ -187,7 +245,7 @@ void BsRole::decide(SlotId id, Port& out) {
 
 std::string BsRole::waiting_for() const {
   if (run_ended_ && trainer_) {
-    const SlotId next = trainer_->next();
+    const SlotId next = training_->next();
     return "the experience reports of episode " + std::to_string(next.episode) + " slot " +
            std::to_string(next.slot);
   }

@@ -9,7 +9,9 @@
 // UAV's policy at start (the initial weights, or the resumed ones) and at each sync point, and
 // hands a checkpoint payload to its sink every `learn.checkpoint_every` training episodes and at
 // the end. It finishes once the run has ended AND every training transition is trained on (the
-// last reports may arrive after the env's end of run).
+// last reports may arrive after the env's end of run). Given a way to be woken (set_wake: over
+// DDS), it trains on a thread of its own (training_worker.h) and publishes what the training
+// produced as a deadline due at once; otherwise in the event of the report.
 //
 // Snapshots (port.h): at each of those checkpoints the BS's whole state (the trainer's, the
 // formation in force, the reports it holds, its counters) can be saved, so that a restarted BS
@@ -26,6 +28,7 @@
 
 #include "bs_agent/formation_service.h"
 #include "bs_agent/trainer.h"
+#include "bs_agent/training_worker.h"
 #include "common/io/config.h"
 #include "common/protocol/gate.h"
 #include "common/protocol/validate.h"
@@ -53,11 +56,13 @@ class BsRole final : public Role {
   std::optional<TimeNs> next_deadline() const override;
   void on_deadline(TimeNs now, Port& out) override;
   bool finished() const override { return finished_; }
+  void set_wake(std::function<void()> wake) override;
+  void after_replay(Port& out) override;
   std::string waiting_for() const override;
   std::uint64_t progress() const override { return progress_; }
 
   bool saves_state() const override { return trainer_.has_value(); }
-  bool snapshot_due() const override { return snapshot_due_ && trainer_ && trainer_->idle(); }
+  bool snapshot_due() const override;
   std::vector<std::uint8_t> save_state() const override;
   void restore_state(std::span<const std::uint8_t> state) override;
 
@@ -71,11 +76,16 @@ class BsRole final : public Role {
   void on_slot(const msg::SlotStart& s, Port& out);
   void on_status(const msg::Status& s, Port& out);
   void on_experience(const msg::Experience& e, Port& out);
+  std::vector<msg::Policy> current_policies() const;  // every UAV's, of the trainer as it is
   void publish_policies(Port& out);
+  // Publishes and records what the training produced so far.
+  void take_outcomes(Port& out);
   void maybe_finish(Port& out);
   bool all_reports_of(SlotId id) const;
   void decide(SlotId id, Port& out);
   SlotId next_to_decide() const;
+  // Realtime: when the BS forms on the view it has (half the slot), while that is still to do.
+  std::optional<TimeNs> formation_deadline() const;
 
   const Config& config_;
   std::string run_id_;
@@ -93,6 +103,10 @@ class BsRole final : public Role {
   std::uint64_t stale_formations_ = 0;
   RejectCounter rejects_;
   std::optional<Trainer> trainer_;
+  std::optional<TrainingWorker> training_;  // runs trainer_, when there is one
+  // The policies of the last sync point (or the start): sent again after a replay.
+  std::vector<msg::Policy> policies_;
+  int train_episodes_ = 0;  // as of the last outcome taken
   int episodes_;
   CheckpointSink sink_;
   bool run_ended_ = false;

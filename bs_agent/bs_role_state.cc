@@ -190,6 +190,10 @@ void BsRole::restore_state(std::span<const std::uint8_t> state) {
   if (!r.at_end()) r.fail("bytes after the trainer's state");
   trainer_->restore_state(
       std::span(reinterpret_cast<const std::uint8_t*>(trainer.data()), trainer.size()), kWhat);
+  training_->restored();
+  train_episodes_ = trainer_->train_episodes();
+  // A snapshot follows a checkpoint, a sync point: the weights are those of its policies.
+  policies_ = current_policies();
   snapshot_due_ = false;
 }
 

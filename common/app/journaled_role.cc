@@ -266,6 +266,9 @@ void JournaledRole::replay(Port& out) {
   summary.resent = capture.outputs().size();
   // The next snapshot keeps these outputs too if it follows at once.
   outputs_ = capture.outputs();
+  KeepingPort keep(out, outputs_);
+  role_.after_replay(keep);
+  summary.resent = outputs_.size();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   existing_ = {};  // replayed: the memory goes
   replayed_ = summary;

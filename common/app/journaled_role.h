@@ -9,7 +9,9 @@
 // their receivers drop what they already have (`duplicate`, `stale_slot`; the collector, rows it
 // already wrote). What the dead process never received its peers still hold: the topics a
 // restarted role reads are transient local (qos.cc), so its new readers get the last samples of
-// every writer; the ones it had already journaled are dropped here unseen.
+// every writer; the ones it had already journaled are dropped here unseen. A role that works on a
+// thread of its own as well (port.h Role::set_wake) publishes, after the replay, what that thread
+// produced during it (Role::after_replay).
 //
 // Snapshots: after an event that leaves a role able to write its whole state due to (port.h
 // Role::snapshot_due; the BS at its checkpoints), the journal starts over from one snapshot
@@ -21,9 +23,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "common/io/journal.h"
@@ -36,7 +40,7 @@ struct ReplaySummary {
   bool from_snapshot = false;    // restored a snapshot, then replayed what followed it
   std::size_t events = 0;        // journaled events replayed
   std::uint64_t torn_bytes = 0;  // the torn record cut off the journal's end
-  std::size_t resent = 0;        // outputs of the last event published again
+  std::size_t resent = 0;        // outputs published again: the last event's, Role::after_replay's
   double seconds = 0;
 };
 
@@ -68,6 +72,7 @@ class JournaledRole final : public Role {
   std::optional<TimeNs> next_deadline() const override { return role_.next_deadline(); }
   void on_deadline(TimeNs now, Port& out) override;
   bool finished() const override { return role_.finished(); }
+  void set_wake(std::function<void()> wake) override { role_.set_wake(std::move(wake)); }
   std::string waiting_for() const override { return role_.waiting_for(); }
   std::uint64_t progress() const override { return role_.progress(); }
 

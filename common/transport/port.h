@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -55,6 +56,13 @@ class Role {
   // Realtime clock: the next time (Port::now() scale) the role wants on_deadline (nullopt: none).
   virtual std::optional<TimeNs> next_deadline() const { return std::nullopt; }
   virtual void on_deadline(TimeNs /*now*/, Port& /*out*/) {}
+  // A role that also works on a thread of its own (the BS's training) is handed `wake`, to call on
+  // that thread when the work has something to publish: the transport then asks next_deadline()
+  // again at once and calls on_deadline() when it is due. Called before start() by a transport
+  // whose role thread can be woken (Fast DDS), and with an empty function before that transport
+  // goes away; a role never handed one does all its work in its events (in-process, where one
+  // thread runs every role).
+  virtual void set_wake(std::function<void()> /*wake*/) {}
   // The run is over for this role; its transport may shut down.
   virtual bool finished() const = 0;
   // In lockstep, what the role is waiting for ("the action of uav 2"); for stall errors.
@@ -74,6 +82,10 @@ class Role {
   virtual void restore_state(std::span<const std::uint8_t> /*state*/) {
     throw std::logic_error(name() + " keeps no snapshots");
   }
+  // After a journal's replay, before the first live event: a role whose own thread produced
+  // outputs during the replay publishes again what its peers may lack (the dead process may have
+  // died before it sent them; receivers drop what they have).
+  virtual void after_replay(Port& /*out*/) {}
 };
 
 }  // namespace skyweave

@@ -187,12 +187,14 @@ class Runner {
   }
 
   ~Runner() {
+    role_.set_wake({});
     dispatcher_.close();
     const auto foreign = binding_.foreign();
     for (int k = 0; k < kTopicCount; ++k) stats_.topics[k].foreign_samples = foreign[k];
   }
 
   void run() {
+    role_.set_wake([this] { dispatcher_.wake(); });
     wait_until_everyone_ready();
     dispatcher_.locked([&] {
       role_.start(port_);

@@ -26,9 +26,10 @@
 // FASTRTPS_DEFAULT_PROFILES_FILE and `profile_file` (profiles.h); the run's domain, identity,
 // partitions, topic QoS, hub discovery or server and an explicit dds.transport go on top.
 //
-// Threads: Fast DDS listener threads only queue samples; the calling thread runs the role (the
-// only thread that ever calls it), and a timer thread writes samples held back by
-// PublishOptions::delay_ms, in (due time, publish order).
+// Threads: the role is called by one thread at a time, the calling one or a Fast DDS listener
+// thread (dispatcher.h); a timer thread writes samples held back by PublishOptions::delay_ms, in
+// (due time, publish order). A role with a thread of its own (the BS's training) is handed a wake
+// (Role::set_wake) that makes the calling thread ask for its next deadline again.
 //
 // Discovery Server: a non-empty `dds.discovery_server` (HOST:PORT) makes the participant a CLIENT
 // of a server started as `fast-discovery-server -i 0 -l IP -p PORT` (GUID prefix

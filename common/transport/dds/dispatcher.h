@@ -50,6 +50,9 @@ class Dispatcher {
   // finished, its next deadline moved). Rethrows what the role threw on a listener thread.
   bool handle_next(SteadyClock::time_point until);
 
+  // Any thread: the role's thread looks at the role's next deadline again (Role::set_wake).
+  void wake() { inbox_.wake(); }
+
   bool finished();
   // Drops every later sample and waits for one being handled: before the port or role go away.
   void close();
