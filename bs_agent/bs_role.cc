@@ -44,6 +44,15 @@ std::vector<msg::Policy> BsRole::current_policies() const {
   return out;
 }
 
+std::size_t BsRole::policy_broadcast_bytes() const {
+  if (!trainer_) return 0;
+  std::size_t bytes = 0;
+  for (const msg::Policy& p : current_policies()) {
+    bytes += sizeof(float) * (p.actor().size() + p.critic().size());
+  }
+  return bytes;
+}
+
 void BsRole::publish_policies(Port& out) {
   policies_ = current_policies();
   for (const msg::Policy& p : policies_) out.publish(p);
@@ -115,6 +124,7 @@ void BsRole::maybe_finish(Port& out) {
   if (trainer_) {
     add_counter(final, "maddpg_updates", trainer_->updates());
     add_counter(final, "transitions_skipped", trainer_->skipped());
+    add_counter(final, "training_thread", training_->background() ? 1 : 0);
   }
   add_sample(final, "report_age_ms", report_age_ms_);
   add_sample(final, "report_age_slots", report_age_slots_);

@@ -222,6 +222,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
       if (name == "maddpg_updates") summary.maddpg_updates += value;
       if (name == "transitions_skipped") summary.transitions_skipped += value;
+      if (name == "training_thread") summary.training_thread = value != 0;
       if (name == "lost_uav_slots") summary.lost_uav_slots += value;
       if (name == "stranded_bits_max")
         summary.stranded_bits_max = std::max(summary.stranded_bits_max, value);

@@ -49,6 +49,7 @@ class LoggedRole : public Role {
   std::optional<TimeNs> next_deadline() const override { return role_.next_deadline(); }
   void on_deadline(TimeNs now, Port& out) override { role_.on_deadline(now, out); }
   bool finished() const override { return role_.finished(); }
+  void set_wake(std::function<void()> wake) override { role_.set_wake(std::move(wake)); }
   std::string waiting_for() const override { return role_.waiting_for(); }
   std::uint64_t progress() const override { return role_.progress(); }
 
@@ -127,6 +128,10 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     options.self = role->name();
     options.topology = swarm_topology(config.scenario.uavs.count, topic_use(config));
     options.dds = config.dds;
+    if (options.dds.shm_segment_kb == 0) options.dds.shm_segment_kb = a.shm_segment_kb;
+    if (options.dds.shm_segment_kb > 0) {
+      spdlog::info("{}: shared-memory segment {} KiB", role->name(), options.dds.shm_segment_kb);
+    }
     options.profile_file = a.dds_profile;
     options.stall_s = config.clock.stall_s;
     options.discovery_timeout_s = a.discovery_timeout_s;

@@ -28,6 +28,9 @@ struct RoleProcessArgs {
   double discovery_timeout_s = 60.0;
   // Journal of every event the role handled (journaled_role.h); an existing one is replayed.
   std::string journal;
+  // The shared-memory segment the role needs, KiB, when dds.shm_segment_kb is 0 (auto); 0 = Fast
+  // DDS's own. Set by the role's make_role.
+  int shm_segment_kb = 0;
 };
 
 // Adds the shared options to `app`.

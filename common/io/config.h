@@ -45,6 +45,10 @@ struct DdsConfig {
   // what it lost), and how long a writer waits before it answers such a request.
   double heartbeat_ms = 100.0;
   double nack_delay_ms = 0.0;
+  // The shared-memory segment of each participant, KiB, where its outgoing samples wait for their
+  // readers; 0 = auto: Fast DDS's 512 KiB, except a training run's BS, whose segment holds two of
+  // its policy broadcasts (a full segment drops a sample until the next heartbeat).
+  int shm_segment_kb = 0;
   std::string discovery_server;  // HOST:PORT, empty = simple discovery
   // simple: every participant announces itself by multicast and finds every other (any hosts);
   // hubs: one host, no multicast; each process announces itself only to the participants it

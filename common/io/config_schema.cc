@@ -321,6 +321,10 @@ std::vector<SchemaEntry> build_schema() {
              Range{.lo = 0.0, .hi = 10000.0},
              "how long a writer waits before it resends what a "
              "reader asked for again"),
+      integer("dds.shm_segment_kb", SKYWEAVE_FIELD(dds.shm_segment_kb), "0", "KiB",
+              Range::closed(0, 4194303),
+              "each participant's shared-memory segment; 0 = auto (Fast DDS's 512 KiB, the BS of "
+              "a training run room for two policy broadcasts)"),
       choice("dds.discovery", SKYWEAVE_FIELD(dds.discovery), "auto",
              names({"auto", "simple", "hubs"}),
              "simple: multicast (or the XML profile's), any hosts; hubs: one host, each process "

@@ -76,6 +76,8 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
   j["formations_on_stale_reports"] = run.formations_on_stale_reports;
   j["maddpg_updates"] = run.maddpg_updates;
   j["transitions_skipped"] = run.transitions_skipped;
+  j["training_thread"] =
+      run.training_thread ? nlohmann::json(*run.training_thread) : nlohmann::json(nullptr);
   j["lost_uav_slots"] = run.lost_uav_slots;
   j["stranded_bits_max"] = run.stranded_bits_max;
   j["policy_lag_slots"] = to_json(run.policy_lag_slots);

@@ -57,6 +57,9 @@ struct RunSummary {
   // behind (lockstep: less than learn.sync_every; null without learning).
   std::uint64_t maddpg_updates = 0;
   std::uint64_t transitions_skipped = 0;
+  // Whether the BS trained on a thread of its own beside its formations (a swarm) or in the
+  // events of the reports (sim); null without learning.
+  std::optional<bool> training_thread;
   std::optional<Percentiles> policy_lag_slots;
   // Per UAV action, the wall time of its planner's decision (the BO estimate, actor and critic
   // scores of BO-MADDPG) in µs, over the UAVs (null in `sim`, whose clock is virtual).

@@ -618,6 +618,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "dds.transport",
                                          "dds.heartbeat_ms",
                                          "dds.nack_delay_ms",
+                                         "dds.shm_segment_kb",
                                          "dds.discovery",
                                          "dds.discovery_server",
                                          "dds.extra_readers",

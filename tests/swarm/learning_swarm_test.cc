@@ -57,6 +57,16 @@ TEST(LearningSwarm, BoMaddpgSwarmEqualsSim) {
   const std::string summary = read_file(dir / "swarm" / "summary.json");
   EXPECT_NE(summary.find("skyweave/experience"), std::string::npos) << summary;
   EXPECT_NE(summary.find("skyweave/proposal"), std::string::npos) << summary;
+  // The same files although the swarm's BS trained beside its formations and sim's inline.
+  EXPECT_EQ(nlohmann::json::parse(summary)["training_thread"], true) << summary;
+  const auto in_sim = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
+  EXPECT_EQ(in_sim["training_thread"], false) << in_sim.dump();
+  // dds.shm_segment_kb auto: the BS's segment holds two broadcasts of 3 policies of a few KB
+  // (hidden [16, 16]) plus 512 KiB: rounded up, 1 MiB; the UAVs keep Fast DDS's own.
+  EXPECT_NE(read_file(dir / "swarm" / "logs" / "bs.log").find("shared-memory segment 1024 KiB"),
+            std::string::npos);
+  EXPECT_EQ(read_file(dir / "swarm" / "logs" / "uav-1.log").find("shared-memory segment"),
+            std::string::npos);
 }
 
 TEST(LearningSwarm, KilledAfterACheckpointAndResumedEndsIdentical) {

@@ -85,6 +85,48 @@ TEST(ParticipantQos, TransportDefaultKeepsTheProfilesAndUdpReplacesThem) {
   EXPECT_EQ(fresh->receiveBufferSize, 0u);  // Fast DDS's default: the system's
 }
 
+TEST(ParticipantQos, AShmSegmentSizeReplacesTheBuiltinsButNotAProfilesTransports) {
+  DdsConfig segment;
+  segment.shm_segment_kb = 2048;
+  // No profile: Fast DDS's builtin pair, shared memory with 2 MiB (2048 x 1024 bytes) and UDPv4.
+  fdds::DomainParticipantQos builtin;
+  ASSERT_TRUE(builtin.transport().use_builtin_transports);
+  dds::apply_participant_qos(builtin, segment, kUav2);
+  EXPECT_FALSE(builtin.transport().use_builtin_transports);
+  ASSERT_EQ(builtin.transport().user_transports.size(), 2u);
+  const auto shm = std::dynamic_pointer_cast<SharedMemTransportDescriptor>(
+      builtin.transport().user_transports[0]);
+  ASSERT_NE(shm, nullptr);
+  EXPECT_EQ(shm->segment_size(), 2097152u);
+  EXPECT_NE(
+      std::dynamic_pointer_cast<UDPv4TransportDescriptor>(builtin.transport().user_transports[1]),
+      nullptr);
+  // dds.transport shm: that one transport, with the segment.
+  DdsConfig only_shm = segment;
+  only_shm.transport = "shm";
+  fdds::DomainParticipantQos alone;
+  dds::apply_participant_qos(alone, only_shm, kUav2);
+  ASSERT_EQ(alone.transport().user_transports.size(), 1u);
+  EXPECT_EQ(
+      std::dynamic_pointer_cast<SharedMemTransportDescriptor>(alone.transport().user_transports[0])
+          ->segment_size(),
+      2097152u);
+  // A profile's own transports stay as they are.
+  fdds::DomainParticipantQos profile;
+  profile.transport().use_builtin_transports = false;
+  auto tuned = std::make_shared<SharedMemTransportDescriptor>();
+  profile.transport().user_transports.push_back(tuned);
+  dds::apply_participant_qos(profile, segment, kUav2);
+  ASSERT_EQ(profile.transport().user_transports.size(), 1u);
+  EXPECT_EQ(profile.transport().user_transports[0], tuned);
+  EXPECT_EQ(tuned->segment_size(), SharedMemTransportDescriptor().segment_size());
+  // 0: Fast DDS's builtins untouched.
+  fdds::DomainParticipantQos untouched;
+  dds::apply_participant_qos(untouched, DdsConfig{}, kUav2);
+  EXPECT_TRUE(untouched.transport().use_builtin_transports);
+  EXPECT_TRUE(untouched.transport().user_transports.empty());
+}
+
 TEST(ParticipantQos, HubsReplaceTheProfilesDiscoveryServer) {
   fdds::DomainParticipantQos qos;
   auto& discovery = qos.wire_protocol().builtin.discovery_config;

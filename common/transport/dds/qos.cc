@@ -197,11 +197,24 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
   if (!dds.security_dir.empty()) apply_security(qos, dds.security_dir, who.self);
 
   auto& transport = qos.transport();
+  const auto shm = [&dds] {
+    auto d = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    if (dds.shm_segment_kb > 0)
+      d->segment_size(static_cast<std::uint32_t>(dds.shm_segment_kb) * 1024U);
+    return d;
+  };
   if (dds.transport == "shm") {
     transport.use_builtin_transports = false;
     transport.user_transports.clear();
+    transport.user_transports.push_back(shm());
+  } else if (dds.transport == "default" && dds.shm_segment_kb > 0 &&
+             transport.use_builtin_transports && transport.user_transports.empty()) {
+    // Fast DDS's builtin pair, shared memory with the segment asked for; a profile's own
+    // transports are left as the profile made them.
+    transport.use_builtin_transports = false;
+    transport.user_transports.push_back(shm());
     transport.user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   } else if (dds.transport == "udp") {
     transport.use_builtin_transports = false;
     transport.user_transports.clear();
