@@ -205,7 +205,8 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
     if (auto p = percentiles(values))
       summary.hop_latency_us[name.substr(kHopLatencyPrefix.size())] = *p;
   }
-  constexpr std::string_view kRejected = "rejected.", kTopic = "topic.", kForeign = "foreign.";
+  constexpr std::string_view kRejected = "rejected.", kTopic = "topic.", kForeign = "foreign.",
+                             kReceived = "received.";
   for (const auto& [topic, n] : own_foreign_) {
     summary.foreign_samples[topic] += n;
     summary.rejected["foreign_writer"] += n;
@@ -229,13 +230,14 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
       if (name == "stepping_cpu_us") cpu_us += static_cast<double>(value);
       if (name == "slots_stepped") stepped += static_cast<double>(value);
       if (name == "stepping_us" && options_.mode == "swarm") summary.stepping_s = value / 1e6;
-      // topic.NAME.messages / topic.NAME.bytes, NAME itself containing a '/'.
-      if (name.starts_with(kTopic)) {
+      // topic.NAME.messages / topic.NAME.bytes (received. likewise), NAME containing a '/'.
+      const auto count_into = [&](std::string_view prefix, auto& topics) {
         const std::size_t dot = name.rfind('.');
-        const std::string topic = name.substr(kTopic.size(), dot - kTopic.size());
-        auto& entry = summary.topics[topic];
+        auto& entry = topics[name.substr(prefix.size(), dot - prefix.size())];
         (name.ends_with(".bytes") ? entry.second : entry.first) += value;
-      }
+      };
+      if (name.starts_with(kTopic)) count_into(kTopic, summary.topics);
+      if (name.starts_with(kReceived)) count_into(kReceived, summary.received[source]);
     }
   }
   if (cpu_us > 0 && stepped > 0) summary.cpu_us_per_slot = cpu_us / stepped;

@@ -60,6 +60,15 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
       j["topics"][name] = {{"messages", mb.first}, {"bytes", mb.second}};
     }
   }
+  if (run.received.empty()) {
+    j["received"] = nullptr;
+  } else {
+    for (const auto& [process, topics] : run.received) {
+      for (const auto& [name, mb] : topics) {
+        j["received"][process][name] = {{"messages", mb.first}, {"bytes", mb.second}};
+      }
+    }
+  }
   j["slot_latency_us"] = to_json(run.slot_latency_us);
   j["report_age_ms"] = to_json(run.report_age_ms);
   j["report_age_slots"] = to_json(run.report_age_slots);

@@ -46,6 +46,9 @@ struct RunSummary {
   double rss_mb_max = 0.0;
   // Per topic name: messages and bytes written, summed over the processes (empty in `sim`).
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> topics;
+  // Per process ("env", "bs", "uav 1", ...) and topic: the messages and bytes its readers received
+  // from the run's own writers (empty in `sim`).
+  std::map<std::string, std::map<std::string, std::pair<std::uint64_t, std::uint64_t>>> received;
   // Rejected samples by reason, summed over the processes.
   std::map<std::string, std::uint64_t> rejected;
   // Samples from participants that may not write them, per topic, over every process of the run

@@ -38,6 +38,10 @@ void add_traffic(msg::Metrics& m, const Traffic& traffic) {
       add_sample(m, std::string(kHopLatencyPrefix) + topic, f.hop_latency_us);
     }
     if (f.foreign_samples > 0) add_counter(m, "foreign." + topic, f.foreign_samples);
+    if (f.messages_received > 0) {
+      add_counter(m, "received." + topic + ".messages", f.messages_received);
+      add_counter(m, "received." + topic + ".bytes", f.bytes_received);
+    }
     if (f.messages_written == 0) continue;
     add_counter(m, "topic." + topic + ".messages", f.messages_written);
     add_counter(m, "topic." + topic + ".bytes", f.bytes_written);

@@ -16,7 +16,10 @@ namespace skyweave {
 
 struct TopicFigures {
   std::uint64_t messages_written = 0;
-  std::uint64_t bytes_written = 0;     // serialized size on the wire
+  std::uint64_t bytes_written = 0;  // serialized size on the wire
+  // Samples this process's readers received from the participants that may write them.
+  std::uint64_t messages_received = 0;
+  std::uint64_t bytes_received = 0;
   std::vector<double> hop_latency_us;  // of the samples read, as far as the transport keeps them
   // Samples of participants that may not write them, dropped unseen (writer_binding.h).
   std::uint64_t foreign_samples = 0;

@@ -58,7 +58,23 @@ TEST(LearningSwarm, BoMaddpgSwarmEqualsSim) {
   EXPECT_NE(summary.find("skyweave/experience"), std::string::npos) << summary;
   EXPECT_NE(summary.find("skyweave/proposal"), std::string::npos) << summary;
   // The same files although the swarm's BS trained beside its formations and sim's inline.
-  EXPECT_EQ(nlohmann::json::parse(summary)["training_thread"], true) << summary;
+  const auto s = nlohmann::json::parse(summary);
+  EXPECT_EQ(s["training_thread"], true) << summary;
+  // What each process received. 5 training episodes of 30 slots: 150 training slots g, a sync
+  // after each multiple of 7 (21) and each episode's end (30 .. 150, none a multiple of 7: 5),
+  // and the initial weights: 27 policies per UAV, each UAV's own alone, so a third of what the
+  // BS wrote (the 3 UAVs' networks have the same shapes). The BS: 3 UAVs' parts of 150 slots.
+  const auto& received = s["received"];
+  ASSERT_TRUE(received.is_object()) << summary;
+  for (const char* uav : {"uav 1", "uav 2", "uav 3"}) {
+    SCOPED_TRACE(uav);
+    EXPECT_EQ(received[uav]["skyweave/policy"]["messages"], 27);
+    EXPECT_EQ(received[uav]["skyweave/policy"]["bytes"].get<std::uint64_t>() * 3,
+              s["topics"]["skyweave/policy"]["bytes"].get<std::uint64_t>());
+  }
+  EXPECT_EQ(received["bs"]["skyweave/experience"]["messages"], 3 * 150);
+  EXPECT_EQ(received["bs"]["skyweave/experience"]["bytes"],
+            s["topics"]["skyweave/experience"]["bytes"]);
   const auto in_sim = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
   EXPECT_EQ(in_sim["training_thread"], false) << in_sim.dump();
   // dds.shm_segment_kb auto: the BS's segment holds two broadcasts of 3 policies of a few KB

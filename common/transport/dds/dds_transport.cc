@@ -113,6 +113,8 @@ class DdsPort : public Port {
       if (topic != Topic::kReady) t[topic].hop_latency_us = session_.hop_latency_us(topic);
       t[topic].messages_written = stats_[topic].messages_written;
       t[topic].bytes_written = stats_[topic].bytes_written;
+      t[topic].messages_received = stats_[topic].messages_received.load();
+      t[topic].bytes_received = stats_[topic].bytes_received.load();
     }
     return t;
   }
@@ -178,6 +180,10 @@ class Runner {
             t, topic_name(t),
             DdsSession::SampleFromHandler([this](Message&& m, const ParticipantKey& writer) {
               if (binding_.admit(m, writer, session_.claim_of(writer))) {
+                TopicTraffic& received = stats_[topic_of(m)];
+                received.messages_received.fetch_add(1, std::memory_order_relaxed);
+                received.bytes_received.fetch_add(session_.serialized_size(m),
+                                                  std::memory_order_relaxed);
                 dispatcher_.deliver(std::move(m));
               }
             }),

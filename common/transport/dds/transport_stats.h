@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include "common/transport/message.h"
@@ -17,11 +18,16 @@ struct TopicTraffic {
   // Samples of participants that may not write them (writer_binding.h), not in samples_taken;
   // set when the run ends.
   std::uint64_t foreign_samples = 0;
+  // What the readers received from the participants that may write it (every sample admitted,
+  // also one the role then declines), and its serialized CDR size: counted on Fast DDS's
+  // listener threads, hence atomic.
+  std::atomic<std::uint64_t> messages_received{0};
+  std::atomic<std::uint64_t> bytes_received{0};
 };
 
 // Written only by the thread that runs the role at the time (Role::on_message and publish run
 // under the dispatcher's lock, dispatcher.h), so a role may read it from its callbacks without
-// locking.
+// locking; the received counts excepted (atomic).
 struct TransportStats {
   std::array<TopicTraffic, kTopicCount> topics{};
 
