@@ -39,7 +39,8 @@ class LoggedRole : public Role {
       const ReplaySummary& r = *journal_->replayed();
       spdlog::info(
           "{}: restarted: replayed {} journaled events{} in {:.2f} s ({} torn bytes cut off), sent "
-          "the last one's {} output(s) again; continuing",
+          "{} output(s) again (the last event's, and what the role's own thread made); "
+          "continuing",
           role_.name(), r.events, r.from_snapshot ? " after its snapshot" : "", r.seconds,
           r.torn_bytes, r.resent);
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <deque>
 #include <optional>
@@ -154,6 +155,15 @@ std::vector<std::string> names_of(const std::vector<Participant>& topology) {
   return names;
 }
 
+// Counts a listener's sample while it is being handed on.
+struct InFlight {
+  explicit InFlight(std::atomic<int>& count) : count(count) { ++count; }
+  ~InFlight() { --count; }
+  InFlight(const InFlight&) = delete;
+  InFlight& operator=(const InFlight&) = delete;
+  std::atomic<int>& count;
+};
+
 // One process's run: endpoints, ready protocol, the role's loop, flush.
 class Runner {
  public:
@@ -179,6 +189,8 @@ class Runner {
         readers_[k] = session_.add_reader(
             t, topic_name(t),
             DdsSession::SampleFromHandler([this](Message&& m, const ParticipantKey& writer) {
+              const InFlight in_flight(delivering_);
+              if (gate_shut_.load()) return;
               if (binding_.admit(m, writer, session_.claim_of(writer))) {
                 TopicTraffic& received = stats_[topic_of(m)];
                 received.messages_received.fetch_add(1, std::memory_order_relaxed);
@@ -193,6 +205,9 @@ class Runner {
   }
 
   ~Runner() {
+    // Waits for the samples being delivered; later ones stop at the gate.
+    gate_shut_.store(true);
+    while (delivering_.load() > 0) std::this_thread::sleep_for(std::chrono::microseconds(100));
     role_.set_wake({});
     dispatcher_.close();
     const auto foreign = binding_.foreign();
@@ -384,6 +399,11 @@ class Runner {
   // is deleted, and the session (whose listeners deliver to the dispatcher) before the
   // dispatcher; ~Runner closes the dispatcher before the port goes.
   Dispatcher dispatcher_;
+  // The listeners' way into the binding and the dispatcher, shut by ~Runner before the members
+  // after the session go (a listener may deliver until the session deletes its readers). A
+  // count, not a lock: a role's write to its own reader enters the handler again on its thread.
+  std::atomic<int> delivering_{0};
+  std::atomic<bool> gate_shut_{false};
   std::array<int, kTopicCount> readers_{};
   int rejoin_id_;                      // -1: the participant id Fast DDS or the hubs pick
   std::optional<dds::HubPeers> hubs_;  // dds.discovery hubs
