@@ -263,7 +263,6 @@ void JournaledRole::replay(Port& out) {
     ++summary.events;
   }
   for (const auto& [m, options] : capture.outputs()) out.publish(m, options);
-  summary.resent = capture.outputs().size();
   // The next snapshot keeps these outputs too if it follows at once.
   outputs_ = capture.outputs();
   KeepingPort keep(out, outputs_);

@@ -129,7 +129,10 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     options.self = role->name();
     options.topology = swarm_topology(config.scenario.uavs.count, topic_use(config));
     options.dds = config.dds;
-    if (options.dds.shm_segment_kb == 0) options.dds.shm_segment_kb = a.shm_segment_kb;
+    // UDP alone has no segment to size.
+    if (options.dds.shm_segment_kb == 0 && options.dds.transport != "udp") {
+      options.dds.shm_segment_kb = a.shm_segment_kb;
+    }
     if (options.dds.shm_segment_kb > 0) {
       spdlog::info("{}: shared-memory segment {} KiB", role->name(), options.dds.shm_segment_kb);
     }
