@@ -61,7 +61,8 @@ class BsRole final : public Role {
   std::string waiting_for() const override;
   std::uint64_t progress() const override { return progress_; }
 
-  // The payload bytes of one policy broadcast (every UAV's weights; 0 without learning).
+  // The bytes of the weights of one policy broadcast (every UAV's networks as floats, headers
+  // included; 0 without learning).
   std::size_t policy_broadcast_bytes() const;
 
   bool saves_state() const override { return trainer_.has_value(); }

@@ -1,8 +1,7 @@
 // skyweave-bs: the base station's role as a process of a swarm (docs/protocol.md).
-#include <algorithm>
-
 #include "bs_agent/bs_role.h"
 #include "bs_agent/checkpoint_files.h"
+#include "bs_agent/shm_segment.h"
 #include "common/app/role_process.h"
 #include "common/learn/checkpoint.h"
 
@@ -25,12 +24,7 @@ int main(int argc, char** argv) {
     auto bs = std::make_unique<BsRole>(
         c, args.run_id, episodes,
         checkpoints.empty() ? BsRole::CheckpointSink{} : checkpoint_sink(checkpoints), payload);
-    // Room for two policy broadcasts in flight besides Fast DDS's own 512 KiB, in whole MiB (at
-    // most 256): a broadcast that finds the segment full waits for the next heartbeat.
-    if (const std::size_t bytes = bs->policy_broadcast_bytes(); bytes > 0) {
-      const std::size_t mib = (2 * bytes + (512U << 10) + (1U << 20) - 1) >> 20;
-      args.shm_segment_kb = static_cast<int>(std::min<std::size_t>(mib, 256) << 10);
-    }
+    args.shm_segment_kb = shm_segment_kb_for(bs->policy_broadcast_bytes());
     return bs;
   });
 }

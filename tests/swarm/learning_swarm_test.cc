@@ -77,11 +77,8 @@ TEST(LearningSwarm, BoMaddpgSwarmEqualsSim) {
             s["topics"]["skyweave/experience"]["bytes"]);
   const auto in_sim = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
   EXPECT_EQ(in_sim["training_thread"], false) << in_sim.dump();
-  // dds.shm_segment_kb auto: the BS's segment holds two broadcasts of 3 policies of a few KB
-  // (hidden [16, 16]) plus 512 KiB: rounded up, 1 MiB; the UAVs keep Fast DDS's own.
-  EXPECT_NE(read_file(dir / "swarm" / "logs" / "bs.log").find("shared-memory segment 1024 KiB"),
-            std::string::npos);
-  EXPECT_EQ(read_file(dir / "swarm" / "logs" / "uav-1.log").find("shared-memory segment"),
+  // --restart on-failure runs over UDP alone: no shared-memory segment to size.
+  EXPECT_EQ(read_file(dir / "swarm" / "logs" / "bs.log").find("shared-memory segment"),
             std::string::npos);
 }
 
