@@ -29,9 +29,8 @@ void TrainingWorker::submit(const msg::Experience& e) {
   if (!thread_.joinable()) {
     std::vector<Outcome> out;
     train(e, out);
-    next_ = trainer_.next();
-    for (Outcome& o : out) outcomes_.push_back(std::move(o));
-    pending_outcomes_ = !outcomes_.empty();
+    std::lock_guard lock(mutex_);
+    keep(out);
     return;
   }
   {
@@ -46,7 +45,6 @@ std::vector<TrainingWorker::Outcome> TrainingWorker::take() {
   if (error_) std::rethrow_exception(error_);
   std::vector<Outcome> out;
   out.swap(outcomes_);
-  pending_outcomes_ = false;
   return out;
 }
 
@@ -54,6 +52,16 @@ void TrainingWorker::drain() {
   std::unique_lock lock(mutex_);
   trained_.wait(lock, [this] { return (reports_.empty() && !busy_) || error_; });
   if (error_) std::rethrow_exception(error_);
+}
+
+void TrainingWorker::keep(std::vector<Outcome>& out) {
+  next_ = trainer_.next();
+  for (Outcome& o : out) outcomes_.push_back(std::move(o));
+}
+
+bool TrainingWorker::has_outcomes() const {
+  std::lock_guard lock(mutex_);
+  return !outcomes_.empty() || error_;
 }
 
 bool TrainingWorker::settled() const {
@@ -114,12 +122,10 @@ void TrainingWorker::loop() {
     }
     lock.lock();
     busy_ = false;
-    next_ = trainer_.next();
     // Announced once, by the report that led to them: the role's thread takes them all at once.
     const bool announce = !out.empty() || error;
-    for (Outcome& o : out) outcomes_.push_back(std::move(o));
+    keep(out);
     if (error) error_ = error;
-    pending_outcomes_ = pending_outcomes_ || announce;
     trained_.notify_all();
     // Under the lock: the transport takes `wake` back (an empty one) before it goes away.
     if (announce && wake_) wake_();

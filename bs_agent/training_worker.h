@@ -14,7 +14,6 @@
 // Role::set_wake) is called on the training thread when outcomes are ready.
 #pragma once
 
-#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -56,8 +55,9 @@ class TrainingWorker {
   void submit(const msg::Experience& e);
   // The outcomes ready so far, oldest first; rethrows what the training thread threw.
   std::vector<Outcome> take();
-  // Whether take() would return something (any thread: the transport asks next_deadline()).
-  bool has_outcomes() const { return pending_outcomes_.load(); }
+  // Whether take() would return something or rethrow (any thread: the transport asks
+  // next_deadline()).
+  bool has_outcomes() const;
 
   // Waits until every report submitted is trained on (their outcomes wait in take()).
   void drain();
@@ -75,6 +75,8 @@ class TrainingWorker {
   // Trains on one report; the outcomes go to `out`. Only one thread at a time.
   void train(const msg::Experience& e, std::vector<Outcome>& out);
   void loop();
+  // With mutex_ held: what one report led to, and where the trainer stands after it.
+  void keep(std::vector<Outcome>& out);
 
   Trainer& trainer_;
   const Config& config_;
@@ -85,7 +87,6 @@ class TrainingWorker {
   std::condition_variable trained_;
   std::deque<msg::Experience> reports_;
   std::vector<Outcome> outcomes_;
-  std::atomic<bool> pending_outcomes_{false};
   bool busy_ = false;  // the training thread holds a report it took
   bool stop_ = false;
   SlotId next_{};
