@@ -1,5 +1,6 @@
 #include "launcher/bench_command.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "common/transport/dds/pingpong.h"
 #include "common/transport/dds/slot_floor.h"
@@ -74,7 +76,20 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   }
 
   // After the swarm: its N + 2 participants in this process would count in the launcher's peak RSS.
-  const SlotFloorResult floor = measure_slot_floor(config.dds, o.uavs, o.slots);
+  // N + 2 participants in one process: at hundreds of UAVs it may not get through (a slot with
+  // no answer for 5 s); the swarm's figures stand without it.
+  std::optional<SlotFloorResult> floor;
+  std::string floor_error;
+  try {
+    floor = measure_slot_floor(config.dds, o.uavs, o.slots);
+  } catch (const std::runtime_error& e) {
+    floor_error = e.what();
+    spdlog::warn("bench swarm: no floor to compare with: {}", floor_error);
+  }
+  const double floor_p50 = floor ? floor->slot_us_p50 : 0.0;
+  const auto or_null = [&](double v) {
+    return floor ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
   std::ifstream in(dir / "summary.json");
   const auto s = nlohmann::json::parse(in);
   const double slots = s["episodes"].get<int>() > 0 ? o.slots : 0;
@@ -97,9 +112,9 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"journal_bytes_per_slot", slots > 0 ? journal_bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
-      {"floor_us_p50", floor.slot_us_p50},
-      {"floor_over_rtt", rtt.rtt_us_p50 > 0 ? floor.slot_us_p50 / rtt.rtt_us_p50 : 0.0},
-      {"slot_over_floor", floor.slot_us_p50 > 0 ? p50 / floor.slot_us_p50 : 0.0},
+      {"floor_us_p50", or_null(floor_p50)},
+      {"floor_over_rtt", or_null(rtt.rtt_us_p50 > 0 ? floor_p50 / rtt.rtt_us_p50 : 0.0)},
+      {"slot_over_floor", or_null(floor_p50 > 0 ? p50 / floor_p50 : 0.0)},
       {"cpu_us_per_slot", s["cpu_us_per_slot"]},
       // Cores the role processes kept busy while stepping (the machine's limit: its core count).
       {"cores_busy", s["cpu_us_per_slot"].is_number() && stepping_s > 0
@@ -107,7 +122,12 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
                          : 0.0},
       {"hop_us_p50", hops},
       {"rss_mb_max", s["rss_mb_max"]},
+      {"rss_mb_by_role", s["rss_mb_by_role"]},
+      {"udp_receive_buffer_errors", s["udp_receive_buffer_errors"]},
+      // From the launcher's start to the first slot: starting the processes and discovery.
+      {"startup_s", s["wall_s"].get<double>() - stepping_s},
       {"wall_s", s["wall_s"]}};
+  if (!floor_error.empty()) j["floor_error"] = floor_error;
   std::cout << j.dump() << std::endl;
   if (temporary) fs::remove_all(dir);
 }

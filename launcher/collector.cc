@@ -219,7 +219,12 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
         summary.foreign_samples[name.substr(kForeign.size())] += value;
         summary.rejected["foreign_writer"] += value;
       }
-      if (name == "rss_kb") summary.rss_mb_max = std::max(summary.rss_mb_max, value / 1024.0);
+      if (name == "rss_kb") {
+        summary.rss_mb_max = std::max(summary.rss_mb_max, value / 1024.0);
+        // "uav 3" -> "uav": the largest of a role's processes.
+        double& role = summary.rss_mb_by_role[source.substr(0, source.find(' '))];
+        role = std::max(role, value / 1024.0);
+      }
       if (name == "formations_on_stale_reports") summary.formations_on_stale_reports += value;
       if (name == "maddpg_updates") summary.maddpg_updates += value;
       if (name == "transitions_skipped") summary.transitions_skipped += value;
@@ -241,6 +246,7 @@ void Collector::write_summary(bool keep_slot_latency, const std::optional<std::s
     }
   }
   if (cpu_us > 0 && stepped > 0) summary.cpu_us_per_slot = cpu_us / stepped;
+  summary.udp_receive_buffer_errors = udp_receive_buffer_errors_;
   run_.write_file("summary.json", summary_json(summary, episodes_));
 }
 

@@ -52,6 +52,8 @@ class Collector final : public Role {
   }
   // The foreign samples the launcher's own transport dropped (TransportStats), for the summary.
   void add_foreign(const TransportStats& stats);
+  // swarm: the host's UDP receive-buffer drops during the run (host_udp.h), for the summary.
+  void set_udp_receive_buffer_errors(std::uint64_t n) { udp_receive_buffer_errors_ = n; }
   // Called by the runner once every role finished: writes summary.json.
   // `error`: the run failed; the summary covers the episodes it finished.
   void write_summary(bool keep_slot_latency = true,
@@ -94,6 +96,7 @@ class Collector final : public Role {
   std::vector<std::string> sources_;  // every role of the run: their FINAL metrics complete it
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();  // wall_s
   double rss_mb_max_ = 0.0;
+  std::optional<std::uint64_t> udp_receive_buffer_errors_;
   bool finished_ = false;
   SampleRules rules_;
   RejectCounter rejects_;  // metrics samples refused (validate.h), for summary.json

@@ -27,6 +27,7 @@
 #include "launcher/collector.h"
 #include "launcher/common_options.h"
 #include "launcher/domain_lock.h"
+#include "launcher/host_udp.h"
 #include "launcher/restarts.h"
 #include "launcher/resume.h"
 #include "launcher/run_record.h"
@@ -213,6 +214,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
       std::chrono::milliseconds(std::llround(options.restart_delay_s * 1000.0)));
   std::string failure;
   TransportStats launcher_stats;  // its foreign samples go into the summary
+  const std::optional<std::uint64_t> drops_before = host_udp_receive_buffer_errors();
   try {
     supervisor.start();
     DdsOptions dds =
@@ -238,6 +240,18 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   supervisor.stop_all();
   remove_stale_fastdds_shm();
   collector.add_foreign(launcher_stats);
+  if (const auto drops_after = host_udp_receive_buffer_errors(); drops_before && drops_after) {
+    const std::uint64_t dropped = *drops_after - *drops_before;
+    collector.set_udp_receive_buffer_errors(dropped);
+    if (dropped > 0) {
+      spdlog::warn(
+          "swarm: the kernel dropped {} UDP datagrams on this host for want of socket receive "
+          "buffer while the run went on (every socket of the host counted); a dropped sample "
+          "waits for its writer's next heartbeat (dds.heartbeat_ms). dds.udp_receive_buffer_kb "
+          "is {} (0: each socket asks for net.core.rmem_max)",
+          dropped, config.dds.udp_receive_buffer_kb);
+    }
+  }
   if (!failure.empty()) {
     const std::string error =
         "swarm stopped: " + failure + " (logs in " + (run.path() / "logs").string() + ")";

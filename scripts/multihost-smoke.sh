@@ -61,7 +61,7 @@ for n in probe-collect probe-env probe-bs probe-uav-1 probe-uav-2; do
   rc=0
   wait "${pids[$n]}" || rc=$?
   unset "pids[$n]"
-  if [[ $rc -eq 0 ]] || ! grep -q 'discovery: after 3 s still waiting' "$tmp/logs/$n.log"; then
+  if [[ $rc -eq 0 ]] || ! grep -q 'discovery: after 3 s without progress, still waiting' "$tmp/logs/$n.log"; then
     tail_log "$n"
     die "$n did not fail discovery as it must without multicast (exit $rc): is multicast dropped?"
   fi

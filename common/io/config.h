@@ -49,6 +49,11 @@ struct DdsConfig {
   // readers; 0 = auto: Fast DDS's 512 KiB, except a training run's BS, whose segment holds two of
   // its policy broadcasts (a full segment drops a sample until the next heartbeat).
   int shm_segment_kb = 0;
+  // The receive buffer the kernel gives each UDP socket of a participant, KiB; 0 = auto: the most
+  // it grants a socket that asks (net.core.rmem_max). A full buffer drops what arrives, and a
+  // dropped sample waits for the writer's next heartbeat: at N = 64 the BS and the env, each
+  // hearing from every UAV at once, overflowed the system's 208 KiB default.
+  int udp_receive_buffer_kb = 0;
   std::string discovery_server;  // HOST:PORT, empty = simple discovery
   // simple: every participant announces itself by multicast and finds every other (any hosts);
   // hubs: one host, no multicast; each process announces itself only to the participants it

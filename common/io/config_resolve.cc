@@ -175,6 +175,16 @@ void check_discovery(const ConfigDraft& d) {
   }
 }
 
+// Fast DDS refuses a UDP transport whose receive buffer is smaller than its largest message
+// (65500 bytes): the participant would not start.
+void check_udp_receive_buffer(const ConfigDraft& d) {
+  const int kb = d.config.dds.udp_receive_buffer_kb;
+  if (kb == 0 || kb >= 64) return;
+  config_fail(d.origins.at("dds.udp_receive_buffer_kb"), "dds.udp_receive_buffer_kb",
+              std::to_string(kb) + " KiB is less than a UDP message of Fast DDS (64 KiB)",
+              "0 (auto) or [64, 1048576]");
+}
+
 // A UAV is lost after ceil(lost_ms / slot_ms) missed slots: below one slot the rule would mark a
 // UAV lost for the very first action it misses, whatever lost_ms says.
 void check_lost(const ConfigDraft& d) {
@@ -192,6 +202,7 @@ void check_lost(const ConfigDraft& d) {
 Config resolve_config(ConfigDraft draft) {
   check_area(draft);
   check_discovery(draft);
+  check_udp_receive_buffer(draft);
   check_lost(draft);
   resolve_learned_formation(draft);
   std::vector<Vec2> start = resolve_uav_start(draft);

@@ -325,6 +325,10 @@ std::vector<SchemaEntry> build_schema() {
               Range::closed(0, 4194303),
               "each participant's shared-memory segment; 0 = auto (Fast DDS's 512 KiB, the BS of "
               "a training run room for two policy broadcasts)"),
+      integer("dds.udp_receive_buffer_kb", SKYWEAVE_FIELD(dds.udp_receive_buffer_kb), "0", "KiB",
+              Range::closed(0, 1048576),
+              "each UDP socket's receive buffer; 0 = auto (the kernel's net.core.rmem_max): what "
+              "arrives at a full one is dropped and waits for a heartbeat"),
       choice("dds.discovery", SKYWEAVE_FIELD(dds.discovery), "auto",
              names({"auto", "simple", "hubs"}),
              "simple: multicast (or the XML profile's), any hosts; hubs: one host, each process "

@@ -78,6 +78,11 @@ std::string summary_json(const RunSummary& run, const std::vector<EpisodeStats>&
     for (const auto& [name, p] : run.hop_latency_us) j["hop_latency_us"][name] = to_json(p);
   }
   j["rss_mb_max"] = run.rss_mb_max;
+  j["rss_mb_by_role"] = nlohmann::json::object();
+  for (const auto& [role, mb] : run.rss_mb_by_role) j["rss_mb_by_role"][role] = mb;
+  j["udp_receive_buffer_errors"] = run.udp_receive_buffer_errors
+                                       ? nlohmann::json(*run.udp_receive_buffer_errors)
+                                       : nlohmann::json(nullptr);
   j["rejected"] = nlohmann::json::object();
   for (const auto& [reason, n] : run.rejected) j["rejected"][reason] = n;
   j["foreign_samples"] = nlohmann::json::object();

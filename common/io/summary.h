@@ -44,6 +44,12 @@ struct RunSummary {
   // Per topic name: one-way latency of its samples in µs, writer to reader (empty in `sim`).
   std::map<std::string, Percentiles> hop_latency_us;
   double rss_mb_max = 0.0;
+  // The same per role ("env", "bs", "uav": the largest over the UAVs).
+  std::map<std::string, double> rss_mb_by_role;
+  // swarm: the UDP datagrams the host's kernel dropped for want of socket receive buffer while the
+  // run went on, every socket of the host counted (null in `sim`, or where /proc/net/snmp is
+  // unreadable).
+  std::optional<std::uint64_t> udp_receive_buffer_errors;
   // Per topic name: messages and bytes written, summed over the processes (empty in `sim`).
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> topics;
   // Per process ("env", "bs", "uav 1", ...) and topic: the messages and bytes its readers received

@@ -190,6 +190,17 @@ TEST(Config, HubDiscoveryNeedsUdpAndNoServer) {
             "config error: s.yaml:2: dds.discovery: mdns is not an all");
 }
 
+TEST(Config, AUdpReceiveBufferHoldsAFastDdsMessage) {
+  EXPECT_EQ(error_of("dds:\n  udp_receive_buffer_kb: 63\n"),
+            "config error: s.yaml:2: dds.udp_receive_buffer_kb: 63 KiB is less than a UDP message "
+            "of Fast DDS (64 KiB) (allowed: 0 (auto) or [64, 1048576])");
+  EXPECT_EQ(error_of("dds:\n  udp_receive_buffer_kb: 64\n"), "");
+  EXPECT_EQ(error_of("dds:\n  udp_receive_buffer_kb: 0\n"), "");
+  EXPECT_EQ(error_of("dds:\n  udp_receive_buffer_kb: 1048577\n"),
+            "config error: s.yaml:2: dds.udp_receive_buffer_kb: 1048577 is out of range (allowed: "
+            "[0, 1048576])");
+}
+
 TEST(Config, LearningRunsTakeEitherClock) {
   for (const char* algo : {"none", "bo", "layered", "joint", "bo_maddpg"}) {
     EXPECT_EQ(error_of(std::string("clock:\n  mode: realtime\nlearn:\n  algo: ") + algo + "\n"), "")
@@ -619,6 +630,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "dds.heartbeat_ms",
                                          "dds.nack_delay_ms",
                                          "dds.shm_segment_kb",
+                                         "dds.udp_receive_buffer_kb",
                                          "dds.discovery",
                                          "dds.discovery_server",
                                          "dds.extra_readers",

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -70,6 +71,16 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   EXPECT_GT(summary["topics"]["skyweave/observation"]["bytes"].get<long>(), 0);
   EXPECT_TRUE(summary["slot_latency_us"].is_object());
   EXPECT_GT(summary["rss_mb_max"].get<double>(), 1.0);
+  // Per role, each its own process's peak; the largest of them is the run's.
+  double largest = 0;
+  for (const char* role : {"env", "bs", "uav"}) {
+    ASSERT_TRUE(summary["rss_mb_by_role"][role].is_number()) << role << " " << summary.dump();
+    EXPECT_GT(summary["rss_mb_by_role"][role].get<double>(), 1.0) << role;
+    largest = std::max(largest, summary["rss_mb_by_role"][role].get<double>());
+  }
+  EXPECT_EQ(summary["rss_mb_by_role"].size(), 3u) << summary.dump();
+  EXPECT_DOUBLE_EQ(largest, summary["rss_mb_max"].get<double>());
+  EXPECT_TRUE(summary["udp_receive_buffer_errors"].is_number_unsigned()) << summary.dump();
   EXPECT_TRUE(summary["rejected"].empty()) << summary.dump();
   // Every hop of the slot was measured where it arrived (one clock: this host's).
   for (const char* topic : {"skyweave/observation", "skyweave/action", "skyweave/status",
@@ -83,6 +94,7 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   const auto sim_summary = nlohmann::json::parse(read_file(dir / "sim" / "summary.json"));
   EXPECT_TRUE(sim_summary["hop_latency_us"].is_null());  // no transport, no hops
   EXPECT_TRUE(sim_summary["cpu_us_per_slot"].is_null());
+  EXPECT_TRUE(sim_summary["udp_receive_buffer_errors"].is_null());
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,

@@ -238,7 +238,9 @@ TEST(DdsTransport, DiscoveryTimeoutNamesMissingParticipant) {
     run_role_over_dds(env, env_options);
     FAIL() << "no discovery timeout";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("discovery: after 1 s still waiting for uav 1", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "discovery: after 1 s without progress, still waiting for uav 1", 0),
+              0u)
         << e.what();
   }
 }

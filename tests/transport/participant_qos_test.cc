@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +28,13 @@ using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
 using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
 
 const dds::ParticipantIdentity kUav2{"run-7", "uav 2"};
+
+// The kernel's net.core.rmem_max, read here on its own; 0 where it is unreadable or below 64 KiB.
+std::uint32_t rmem_max() {
+  std::ifstream in("/proc/sys/net/core/rmem_max");
+  std::uint64_t v = 0;
+  return (in >> v) && v >= 65536 ? static_cast<std::uint32_t>(v) : 0;
+}
 
 std::string user_data(const fdds::DomainParticipantQos& qos) {
   const auto& v = qos.user_data().data_vec();
@@ -82,7 +91,42 @@ TEST(ParticipantQos, TransportDefaultKeepsTheProfilesAndUdpReplacesThem) {
       std::dynamic_pointer_cast<UDPv4TransportDescriptor>(replaced.transport().user_transports[0]);
   ASSERT_NE(fresh, nullptr);
   EXPECT_NE(fresh, tuned);
-  EXPECT_EQ(fresh->receiveBufferSize, 0u);  // Fast DDS's default: the system's
+  EXPECT_EQ(fresh->receiveBufferSize, rmem_max());  // dds.udp_receive_buffer_kb 0: auto
+}
+
+TEST(ParticipantQos, UdpSocketsAskForTheConfiguredReceiveBuffer) {
+  DdsConfig asked;
+  asked.udp_receive_buffer_kb = 256;
+  EXPECT_EQ(dds::udp_receive_buffer_bytes(asked), 262144u);           // 256 x 1024
+  EXPECT_EQ(dds::udp_receive_buffer_bytes(DdsConfig{}), rmem_max());  // 0 = auto
+  // dds.transport udp: the one UDPv4 descriptor asks for it.
+  DdsConfig udp = asked;
+  udp.transport = "udp";
+  fdds::DomainParticipantQos alone;
+  dds::apply_participant_qos(alone, udp, kUav2);
+  ASSERT_EQ(alone.transport().user_transports.size(), 1u);
+  EXPECT_EQ(
+      std::dynamic_pointer_cast<UDPv4TransportDescriptor>(alone.transport().user_transports[0])
+          ->receiveBufferSize,
+      262144u);
+  // The builtin pair replaced for a segment: its UDPv4 asks too.
+  DdsConfig segment = asked;
+  segment.shm_segment_kb = 2048;
+  fdds::DomainParticipantQos pair;
+  dds::apply_participant_qos(pair, segment, kUav2);
+  ASSERT_EQ(pair.transport().user_transports.size(), 2u);
+  EXPECT_EQ(std::dynamic_pointer_cast<UDPv4TransportDescriptor>(pair.transport().user_transports[1])
+                ->receiveBufferSize,
+            262144u);
+  // Fast DDS's builtins take it from the transport QoS; a profile's own size stays.
+  fdds::DomainParticipantQos builtin;
+  dds::apply_participant_qos(builtin, asked, kUav2);
+  EXPECT_TRUE(builtin.transport().use_builtin_transports);
+  EXPECT_EQ(builtin.transport().listen_socket_buffer_size, 262144u);
+  fdds::DomainParticipantQos profile;
+  profile.transport().listen_socket_buffer_size = 100000;
+  dds::apply_participant_qos(profile, asked, kUav2);
+  EXPECT_EQ(profile.transport().listen_socket_buffer_size, 100000u);
 }
 
 TEST(ParticipantQos, AShmSegmentSizeReplacesTheBuiltinsButNotAProfilesTransports) {

@@ -17,6 +17,7 @@
 #include "common/transport/dds/delayed_writer.h"
 #include "common/transport/dds/dispatcher.h"
 #include "common/transport/dds/outlets.h"
+#include "common/transport/discovery_patience.h"
 
 namespace skyweave {
 
@@ -316,16 +317,33 @@ class Runner {
       if (hub.empty() || am_hub || p.name == hub) waiting.insert(p.name);
     }
     bool self_ready = false;
-    const auto give_up = SteadyClock::now() + to_duration(options_.discovery_timeout_s);
+    const std::size_t everyone = waiting.size();
+    auto progress = [&] {
+      return matched_endpoints() + static_cast<long>(everyone - waiting.size());
+    };
+    DiscoveryPatience patience(options_.discovery_timeout_s, topology_.size(), SteadyClock::now(),
+                               progress());
+    auto stuck = [&] {
+      const auto now = SteadyClock::now();
+      if (!patience.due(now)) return false;
+      // Matched, Ready, and waiting for the hub's Ready alone: the hub sees everyone's progress
+      // and gives up for the run; its participant then goes, which unmatches this one.
+      if (!am_hub && waiting.size() == 1 && waiting.count(hub) && self_ready &&
+          ready_acknowledged(self_ready) && endpoints_matched(nullptr)) {
+        patience.restart(now, progress());
+        return false;
+      }
+      return patience.exhausted(now, progress());
+    };
     if (options_.join_running) {
       while (!endpoints_matched(nullptr)) {
         check_watchdog();
-        if (SteadyClock::now() >= give_up) {
+        if (stuck()) {
           std::string unmatched;
           endpoints_matched(&unmatched);
-          throw std::runtime_error(
-              "discovery: after " + seconds_text(options_.discovery_timeout_s) +
-              " s joining the run, " + options_.self + " unmatched: " + unmatched);
+          throw std::runtime_error("discovery: after " + seconds_text(patience.window_s()) +
+                                   " s without progress joining the run, " + options_.self +
+                                   " unmatched: " + unmatched);
         }
         std::this_thread::sleep_for(kMatchPoll);
       }
@@ -351,9 +369,8 @@ class Runner {
           backlog_.push_back(std::move(*m));
         }
       }
-      if (SteadyClock::now() >= give_up &&
-          (!self_ready || !waiting.empty() || !ready_acknowledged(self_ready))) {
-        throw std::runtime_error(discovery_error(waiting, self_ready));
+      if ((!self_ready || !waiting.empty() || !ready_acknowledged(self_ready)) && stuck()) {
+        throw std::runtime_error(discovery_error(waiting, self_ready, patience.window_s()));
       }
     }
   }
@@ -374,15 +391,31 @@ class Runner {
     return true;
   }
 
-  std::string discovery_error(const std::set<std::string>& waiting, bool self_ready) const {
+  // How many of this process's endpoints are matched to how many peers, summed: it grows as
+  // discovery advances.
+  long matched_endpoints() const {
+    long matched = 0;
+    for (int k = 0; k < kTopicCount; ++k) {
+      for (const auto& o : outlets_.of(static_cast<Topic>(k))) {
+        const auto readers = session_.matched_readers_by_run(o.writer, options_.run_id);
+        matched += readers.run + readers.extra;
+      }
+      if (readers_[k] >= 0) matched += session_.matched_writers(readers_[k]);
+    }
+    return matched;
+  }
+
+  std::string discovery_error(const std::set<std::string>& waiting, bool self_ready,
+                              double window_s) const {
     std::string names;
     for (const auto& p : topology_) {  // topology order, not alphabetical: "uav 2" before "uav 10"
       if (waiting.count(p.name)) names += (names.empty() ? "" : ", ") + p.name;
     }
     std::string unmatched;
     endpoints_matched(&unmatched);
-    std::string text = "discovery: after " + seconds_text(options_.discovery_timeout_s) +
-                       " s still waiting for " + (names.empty() ? "no Ready" : names);
+    std::string text = "discovery: after " + seconds_text(window_s) +
+                       " s without progress, still waiting for " +
+                       (names.empty() ? "no Ready" : names);
     if (!unmatched.empty()) text += "; " + options_.self + " unmatched: " + unmatched;
     if (self_ready && !ready_acknowledged(self_ready)) {
       text += "; the Ready of " + options_.self + " is not acknowledged by all its " +

@@ -76,7 +76,7 @@ struct DdsOptions {
 // Runs `role` over Fast DDS until role.finished(), then waits (at most 5 s) until readers have
 // acknowledged what it wrote, and deletes every DDS entity (also when throwing). Counts traffic
 // into `stats` if given. Throws std::runtime_error on failure:
-//   "discovery: after 60 s still waiting for bs, uav 3"
+//   "discovery: after 60 s without progress, still waiting for bs, uav 3" (discovery_patience.h)
 //   "stall: no message for 30 s; env is waiting for the action of uav 2"
 void run_role_over_dds(Role& role, const DdsOptions& options, TransportStats* stats = nullptr);
 

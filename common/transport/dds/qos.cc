@@ -5,12 +5,15 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -178,6 +181,16 @@ void apply_security(fdds::DomainParticipantQos& qos, const std::string& dir,
 
 }  // namespace
 
+std::uint32_t udp_receive_buffer_bytes(const DdsConfig& dds) {
+  if (dds.udp_receive_buffer_kb > 0)
+    return static_cast<std::uint32_t>(dds.udp_receive_buffer_kb) * 1024U;
+  std::uint64_t most = 0;
+  // Below Fast DDS's largest UDP message the transport would refuse to start: keep the default.
+  if (std::ifstream in("/proc/sys/net/core/rmem_max"); !(in >> most) || most < 65536) return 0;
+  return static_cast<std::uint32_t>(
+      std::min<std::uint64_t>(most, std::numeric_limits<std::int32_t>::max()));
+}
+
 void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
                            const ParticipantIdentity& who, const HubPeers* hubs) {
   // A profile that names nothing leaves Fast DDS's own default name.
@@ -197,6 +210,15 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
   if (!dds.security_dir.empty()) apply_security(qos, dds.security_dir, who.self);
 
   auto& transport = qos.transport();
+  const std::uint32_t receive_buffer = udp_receive_buffer_bytes(dds);
+  // Fast DDS's builtin UDPv4 takes its buffer from here; a profile that set one keeps it.
+  if (transport.listen_socket_buffer_size == 0)
+    transport.listen_socket_buffer_size = receive_buffer;
+  const auto udp = [receive_buffer] {
+    auto d = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    d->receiveBufferSize = receive_buffer;
+    return d;
+  };
   const auto shm = [&dds] {
     auto d = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     if (dds.shm_segment_kb > 0)
@@ -213,13 +235,11 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
     // transports are left as the profile made them.
     transport.use_builtin_transports = false;
     transport.user_transports.push_back(shm());
-    transport.user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    transport.user_transports.push_back(udp());
   } else if (dds.transport == "udp") {
     transport.use_builtin_transports = false;
     transport.user_transports.clear();
-    transport.user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    transport.user_transports.push_back(udp());
   } else if (dds.transport != "default") {
     throw std::runtime_error("dds.transport: '" + dds.transport +
                              "' is not one of default, shm, udp");

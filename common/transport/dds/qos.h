@@ -22,6 +22,7 @@
 // 2 x 8192 floats) do not cost 100 x their maximum size up front.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "common/io/config.h"
@@ -60,6 +61,11 @@ struct ParticipantIdentity {
 // need UDP and the transports have none.
 void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
                            const ParticipantIdentity& who, const HubPeers* hubs = nullptr);
+
+// dds.udp_receive_buffer_kb in bytes; 0 (auto) is the kernel's net.core.rmem_max, the most it
+// grants a socket that asks without privileges (it gives no more, silently, to one that asks for
+// more), and 0 again when that cannot be read: the system's default.
+std::uint32_t udp_receive_buffer_bytes(const DdsConfig& dds);
 
 // The topic kind decides the QoS, not the topic name (the ping-pong bench reuses slot's QoS).
 void apply_writer_qos(eprosima::fastdds::dds::DataWriterQos& qos, Topic kind, const DdsConfig& dds);
