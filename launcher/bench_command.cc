@@ -76,8 +76,8 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   }
 
   // After the swarm: its N + 2 participants in this process would count in the launcher's peak RSS.
-  // N + 2 participants in one process: at hundreds of UAVs it may not get through (a slot with
-  // no answer for 5 s); the swarm's figures stand without it.
+  // At hundreds of UAVs they may not get through (a slot with no answer for 5 s); the swarm's
+  // figures stand without them.
   std::optional<SlotFloorResult> floor;
   std::string floor_error;
   try {
@@ -124,7 +124,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"rss_mb_max", s["rss_mb_max"]},
       {"rss_mb_by_role", s["rss_mb_by_role"]},
       {"udp_receive_buffer_errors", s["udp_receive_buffer_errors"]},
-      // From the launcher's start to the first slot: starting the processes and discovery.
+      // Starting the processes and discovery (and the shutdown after the last slot).
       {"startup_s", s["wall_s"].get<double>() - stepping_s},
       {"wall_s", s["wall_s"]}};
   if (!floor_error.empty()) j["floor_error"] = floor_error;
