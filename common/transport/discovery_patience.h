@@ -3,10 +3,11 @@
 // endpoint matched, a Ready arrived), so that hundreds of processes that keep matching for
 // minutes on a small host are not stopped half way, while a run that is stuck still stops. The
 // window is the discovery timeout, scaled up with the run's size (more to match between two signs
-// of progress). A process whose own endpoints all matched sees no progress of its own while it
-// waits for the hub's Ready, which comes only once every other process matched too: it leaves the
-// verdict to the hub (restart), which sees everyone's progress and, when it gives up, goes away
-// (in a swarm the launcher stops every process), unmatching it.
+// of progress). A process in touch with the hub (its Ready writer and reader matched the hub's)
+// sees little progress of its own while it waits for the hub's Ready, which comes only once every
+// other process matched too: it leaves the verdict to the hub (restart), which sees everyone's
+// progress and, when it gives up, goes away (in a swarm the launcher stops every process),
+// unmatching it.
 #pragma once
 
 #include <chrono>

@@ -326,10 +326,10 @@ class Runner {
     auto stuck = [&] {
       const auto now = SteadyClock::now();
       if (!patience.due(now)) return false;
-      // Matched, Ready, and waiting for the hub's Ready alone: the hub sees everyone's progress
-      // and gives up for the run; its participant then goes, which unmatches this one.
-      if (!am_hub && waiting.size() == 1 && waiting.count(hub) && self_ready &&
-          ready_acknowledged(self_ready) && endpoints_matched(nullptr)) {
+      // In touch with the hub: the hub sees everyone's progress and gives up for the run (the
+      // launcher then stops every process; a collector started by hand goes away, which
+      // unmatches this one).
+      if (!hub.empty() && !am_hub && in_touch_with_hub()) {
         patience.restart(now, progress());
         return false;
       }
@@ -387,6 +387,21 @@ class Runner {
     if (!self_ready) return false;
     for (const auto& o : outlets_.of(Topic::kReady)) {
       if (!session_.acknowledged(o.writer)) return false;
+    }
+    return true;
+  }
+
+  // Whether this process's skyweave/ready writer and reader have matched the hub's (topology.h
+  // ready_hub): the one peer whose Ready it waits for.
+  bool in_touch_with_hub() const {
+    const int k = static_cast<int>(Topic::kReady);
+    if (readers_[k] < 0 || session_.matched_writers(readers_[k]) <
+                               expected_writers(topology_, options_.self, Topic::kReady)) {
+      return false;
+    }
+    for (const auto& o : outlets_.of(Topic::kReady)) {
+      if (session_.matched_readers_by_run(o.writer, options_.run_id).run < o.route.readers)
+        return false;
     }
     return true;
   }
