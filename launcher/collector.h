@@ -95,7 +95,6 @@ class Collector final : public Role {
   std::map<std::string, std::vector<double>> samples_;  // merged over sources
   std::vector<std::string> sources_;  // every role of the run: their FINAL metrics complete it
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();  // wall_s
-  double rss_mb_max_ = 0.0;
   std::optional<std::uint64_t> udp_receive_buffer_errors_;
   bool finished_ = false;
   SampleRules rules_;
