@@ -81,7 +81,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   std::optional<SlotFloorResult> floor;
   std::string floor_error;
   try {
-    floor = measure_slot_floor(config.dds, o.uavs, o.slots);
+    if (o.floor) floor = measure_slot_floor(config.dds, o.uavs, o.slots);
   } catch (const std::runtime_error& e) {
     floor_error = e.what();
     spdlog::warn("bench swarm: no floor to compare with: {}", floor_error);
@@ -187,6 +187,9 @@ void add_bench_swarm(CLI::App& bench, Commands& commands) {
   add_restart_option(
       *cmd, a->swarm.restart_on_failure,
       "as swarm --restart: on-failure journals every role's events (their cost is measured)");
+  cmd->add_flag("!--no-floor", a->swarm.floor,
+                "skip the floor (its N + 2 participants share this process: at N >= 128 it takes "
+                "minutes); floor fields null");
   commands.add(cmd, [a] {
     bench_swarm(read_config(a->config), a->swarm);
     return 0;

@@ -31,6 +31,7 @@ struct SwarmBench {
   std::string policy = "hover";
   std::string out_dir;             // empty: a temporary directory, removed afterwards
   bool restart_on_failure = true;  // swarm --restart: with it, every role journals its events
+  bool floor = true;               // also measure bench slot-floor for the same N
 };
 void bench_swarm(const Config& config, const SwarmBench& options);
 
