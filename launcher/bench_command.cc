@@ -11,11 +11,13 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "common/io/run_directory.h"
 #include "common/transport/dds/pingpong.h"
 #include "common/transport/dds/slot_floor.h"
 #include "launcher/bench_learn.h"
 #include "launcher/bench_train.h"
 #include "launcher/common_options.h"
+#include "launcher/slot_floor_processes.h"
 #include "launcher/swarm_run.h"
 
 namespace skyweave {
@@ -30,12 +32,30 @@ void bench_dds_pingpong(const Config& config, const PingPongBench& o) {
   std::cout << j.dump() << std::endl;
 }
 
+namespace {
+
+SlotFloorResult floor_of(const Config& config, int uavs, int slots, bool processes) {
+  return processes ? measure_slot_floor_processes(
+                         config, uavs, slots, std::filesystem::canonical("/proc/self/exe").string())
+                   : measure_slot_floor(config.dds, uavs, slots);
+}
+
+}  // namespace
+
 void bench_slot_floor(const Config& config, const SlotFloorBench& o) {
+  if (!o.role.empty()) {
+    const SlotFloorShare share = run_slot_floor_role(config.dds, o.role, o.uavs, o.slots);
+    const std::filesystem::path file = std::filesystem::absolute(o.share);
+    RunDirectory::reopen(file.parent_path())
+        .write_file(file.filename().string(), share_to_json(share));
+    return;
+  }
   const PingPongResult rtt = measure_pingpong(config.dds, 1000);
-  const SlotFloorResult f = measure_slot_floor(config.dds, o.uavs, o.slots);
+  const SlotFloorResult f = floor_of(config, o.uavs, o.slots, o.processes);
   nlohmann::ordered_json j{
       {"bench", "slot-floor"},
       {"transport", config.dds.transport},
+      {"processes", o.processes ? o.uavs + 2 : 1},
       {"uavs", o.uavs},
       {"slots", f.slots},
       {"slots_per_s", f.slots_per_s},
@@ -81,7 +101,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   std::optional<SlotFloorResult> floor;
   std::string floor_error;
   try {
-    if (o.floor) floor = measure_slot_floor(config.dds, o.uavs, o.slots);
+    if (o.floor != "none") floor = floor_of(config, o.uavs, o.slots, o.floor == "processes");
   } catch (const std::runtime_error& e) {
     floor_error = e.what();
     spdlog::warn("bench swarm: no floor to compare with: {}", floor_error);
@@ -112,6 +132,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"journal_bytes_per_slot", slots > 0 ? journal_bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
+      {"floor", o.floor},
       {"floor_us_p50", or_null(floor_p50)},
       {"floor_over_rtt", or_null(rtt.rtt_us_p50 > 0 ? floor_p50 / rtt.rtt_us_p50 : 0.0)},
       {"slot_over_floor", or_null(floor_p50 > 0 ? p50 / floor_p50 : 0.0)},
@@ -165,6 +186,17 @@ void add_bench_slot_floor(CLI::App& bench, Commands& commands) {
                      "override a config key, e.g. dds.transport=udp");
   cmd->add_option("--uavs", a->floor.uavs, "UAV participants")->check(CLI::Range(1, 1024));
   cmd->add_option("--slots", a->floor.slots, "slots to time")->check(CLI::PositiveNumber);
+  cmd->add_flag("--processes", a->floor.processes,
+                "each participant in a process of its own, as in a swarm (this program started "
+                "N + 2 times with --role)");
+  auto* role = cmd->add_option("--role", a->floor.role,
+                               "be one participant of a --processes floor: env, bs or uav I "
+                               "(what --processes starts)");
+  auto* share = cmd->add_option("--share", a->floor.share,
+                                "with --role: the file its share is written to (JSON)");
+  role->needs(share);
+  share->needs(role);
+  role->excludes("--processes");
   commands.add(cmd, [a] {
     bench_slot_floor(read_config(a->config), a->floor);
     return 0;
@@ -187,9 +219,11 @@ void add_bench_swarm(CLI::App& bench, Commands& commands) {
   add_restart_option(
       *cmd, a->swarm.restart_on_failure,
       "as swarm --restart: on-failure journals every role's events (their cost is measured)");
-  cmd->add_flag("!--no-floor", a->swarm.floor,
-                "skip the floor (its N + 2 participants share this process: at N >= 128 it takes "
-                "minutes); floor fields null");
+  cmd->add_option("--floor", a->swarm.floor,
+                  "the floor to compare with: process (bench slot-floor's N + 2 participants in "
+                  "this process), processes (one process each, as the swarm), none (floor fields "
+                  "null; at N >= 128 a floor takes minutes)")
+      ->check(CLI::IsMember({"process", "processes", "none"}));
   commands.add(cmd, [a] {
     bench_swarm(read_config(a->config), a->swarm);
     return 0;

@@ -22,6 +22,9 @@ void bench_dds_pingpong(const Config& config, const PingPongBench& options);
 struct SlotFloorBench {
   int uavs = 3;
   int slots = 2000;
+  bool processes = false;  // a process per participant (launcher/slot_floor_processes.h)
+  std::string role;        // non-empty: be that one participant of a --processes floor
+  std::string share;       // where that participant writes its share
 };
 void bench_slot_floor(const Config& config, const SlotFloorBench& options);
 
@@ -31,7 +34,7 @@ struct SwarmBench {
   std::string policy = "hover";
   std::string out_dir;             // empty: a temporary directory, removed afterwards
   bool restart_on_failure = true;  // swarm --restart: with it, every role journals its events
-  bool floor = true;               // also measure bench slot-floor for the same N
+  std::string floor = "process";   // bench slot-floor for the same N: process, processes or none
 };
 void bench_swarm(const Config& config, const SwarmBench& options);
 

@@ -86,7 +86,7 @@ def main():
         ax.set_yscale("log")
         ax.set_xlabel("UAV processes N")
         ax.grid(alpha=0.3, which="both")
-    fig.suptitle("lockstep swarm, hover policy, `skyweave bench swarm --no-floor`" +
+    fig.suptitle("lockstep swarm, hover policy, `skyweave bench swarm --floor none`" +
                  (f" ({cpu})" if cpu else ""))
     save_png(fig, os.path.join(out, "scale_study.png"))
 

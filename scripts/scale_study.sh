@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # How a lockstep swarm scales with its UAV processes (docs/performance.md "Hundreds of UAV
-# processes"): `skyweave bench swarm --uavs N --slots SLOTS --no-floor` for each N of SIZES
+# processes"): `skyweave bench swarm --uavs N --slots SLOTS --floor none` for each N of SIZES
 # (default "1 2 4 8 16 32 64 128 256"; SLOTS default 500), one JSON line each in OUT/uavs-N.json
 # (default OUT runs/scale-study; a size already measured there is kept), then OUT/scale_study.png
 # (slots/s, UAV-slots/s, start-up, RSS per process by role and CPU per UAV-slot against N) and
@@ -23,7 +23,7 @@ for n in $sizes; do
   fi
   echo "scale study: $n UAV processes, $slots slots" >&2
   # Written whole or not at all: a run stopped half way leaves no line to plot.
-  "$bin" bench swarm --uavs "$n" --slots "$slots" --no-floor > "$file.tmp"
+  "$bin" bench swarm --uavs "$n" --slots "$slots" --floor none > "$file.tmp"
   mv "$file.tmp" "$file"
 done
 grep -m1 "model name" /proc/cpuinfo | sed 's/.*: //' > "$out/cpu.txt"

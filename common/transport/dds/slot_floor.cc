@@ -1,6 +1,7 @@
 #include "common/transport/dds/slot_floor.h"
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -13,6 +14,7 @@
 
 #include "common/io/summary.h"
 #include "common/transport/dds/dds_session.h"
+#include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/intraprocess.h"
 #include "common/transport/topology.h"
 
@@ -25,30 +27,87 @@ using Clock = std::chrono::steady_clock;
 constexpr int kWarmUp = 10;
 constexpr auto kMatchTimeout = std::chrono::seconds(60);
 constexpr auto kSlotTimeout = std::chrono::seconds(5);
+// A BS or UAV process hears nothing while the others match: as long as the match may take.
+constexpr auto kQuietTimeout = kMatchTimeout;
 const std::string kPrefix = "skyweave/bench/floor/";
 
 struct Counters {
   std::atomic<long> observations{0}, observations_foreign{0}, slot_starts{0}, statuses{0},
       actions{0}, formations{0};
+
+  SlotFloorShare share() const {
+    SlotFloorShare s;
+    s.observations = observations;
+    s.observations_foreign = observations_foreign;
+    s.slot_starts = slot_starts;
+    s.statuses = statuses;
+    s.actions = actions;
+    s.formations = formations;
+    return s;
+  }
+  long total() const {
+    return observations + observations_foreign + slot_starts + statuses + actions + formations;
+  }
 };
 
-// The env's side: counts the answers of the slot in progress and starts the next one.
-class EnvSide {
+// The env: writes each slot's samples, counts the slot's answers and starts the next slot.
+class EnvRole {
  public:
-  EnvSide(DdsSession& session, int uavs, long slots)
+  EnvRole(DdsSession& session, int uavs, long slots, Counters& count)
       : session_(session), uavs_(uavs), slots_(slots) {
     slot_out_ = session.add_writer(Topic::kSlot, kPrefix + "slot");
     for (int i = 1; i <= uavs; ++i) {
       observation_out_.push_back(
           session.add_writer(Topic::kObservation, kPrefix + "observation", uav_name(i)));
     }
+    // What UAVs write comes from a partition per UAV, read with one pattern (topology.h).
+    const Participant reader;
+    action_in_ = session.add_reader(
+        Topic::kAction, kPrefix + "action",
+        [this, &count](Message&& m) {
+          ++count.actions;
+          answer(std::get<msg::UavAction>(m).slot(), false);
+        },
+        read_partition(reader, Topic::kAction));
+    formation_in_ =
+        session.add_reader(Topic::kFormation, kPrefix + "formation", [this, &count](Message&& m) {
+          ++count.formations;
+          answer(std::get<msg::FormationUpdate>(m).slot(), true);
+        });
   }
 
-  int slot_writer() const { return slot_out_; }
-  const std::vector<int>& observation_writers() const { return observation_out_; }
+  bool matched() const {
+    bool ok = session_.matched_readers(slot_out_) == uavs_ + 1 &&
+              session_.matched_writers(action_in_) == uavs_ &&
+              session_.matched_writers(formation_in_) == 1;
+    for (int w : observation_out_) ok = ok && session_.matched_readers(w) == 1;
+    return ok;
+  }
 
-  void begin() { begin_slot(0); }
+  // Steps every slot; throws if a slot takes longer than kSlotTimeout.
+  void run() {
+    begin_slot(0);
+    std::unique_lock lock(mutex_);
+    std::uint32_t seen = current_;
+    while (current_ < slots_) {
+      if (!done_.wait_for(lock, kSlotTimeout, [&] { return current_ != seen; })) {
+        throw std::runtime_error("slot-floor: slot " + std::to_string(current_) +
+                                 " got no answer for 5 s");
+      }
+      seen = current_;
+    }
+  }
 
+  std::vector<double> took_us() const {
+    std::lock_guard lock(mutex_);
+    return took_us_;
+  }
+  double timed_s() const {
+    std::lock_guard lock(mutex_);
+    return std::chrono::duration<double>(finished_at_ - timed_from_).count();
+  }
+
+ private:
   // One answer (an action or the formation) of slot `slot`.
   void answer(std::uint32_t slot, bool formation) {
     std::optional<std::uint32_t> next;
@@ -70,27 +129,6 @@ class EnvSide {
     begin_slot(*next);  // outside the lock: the first answers may come back while it writes
   }
 
-  // Waits for the last slot; throws if a slot takes longer than kSlotTimeout.
-  void wait() {
-    std::unique_lock lock(mutex_);
-    std::uint32_t seen = current_;
-    while (current_ < slots_) {
-      if (!done_.wait_for(lock, kSlotTimeout, [&] { return current_ != seen; })) {
-        throw std::runtime_error("slot-floor: slot " + std::to_string(current_) +
-                                 " got no answer for 5 s");
-      }
-      seen = current_;
-    }
-  }
-
-  std::vector<double> took_us() const {
-    std::lock_guard lock(mutex_);
-    return took_us_;
-  }
-  Clock::time_point started_of_timed() const { return timed_from_; }
-  Clock::time_point finished_at() const { return finished_at_; }
-
- private:
   void begin_slot(std::uint32_t slot) {
     {
       std::lock_guard lock(mutex_);
@@ -113,8 +151,8 @@ class EnvSide {
 
   DdsSession& session_;
   const int uavs_;
-  const std::uint32_t slots_;
-  int slot_out_ = -1;
+  const long slots_;
+  int slot_out_ = -1, action_in_ = -1, formation_in_ = -1;
   std::vector<int> observation_out_;
   mutable std::mutex mutex_;
   std::condition_variable done_;
@@ -124,143 +162,255 @@ class EnvSide {
   std::vector<double> took_us_;
 };
 
-}  // namespace
-
-SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
-  if (uavs < 1) throw std::invalid_argument("slot-floor: uavs must be >= 1");
-  if (slots < 1) throw std::invalid_argument("slot-floor: slots must be >= 1");
-  const dds::ScopedIntraprocessOff intraprocess_off;
-  Counters count;  // outlives the sessions, whose listener threads write it
-  std::vector<double> took_us;
-  double timed_s = 0;
-  {
-    DdsSession env(dds, "", {"floor", "env"});
-    DdsSession bs(dds, "", {"floor", "bs"});
-    std::vector<std::unique_ptr<DdsSession>> uav;
-    for (int i = 1; i <= uavs; ++i) {
-      uav.push_back(
-          std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", uav_name(i)}));
-    }
-    EnvSide env_side(env, uavs, kWarmUp + slots);
-    // What UAVs write comes from a partition per UAV, read with one pattern (topology.h).
+// The BS: the N-th status of a slot is the last (a UAV sends slot t+1's only after the formation
+// of slot t reached the env), so a counter is enough.
+class BsRole {
+ public:
+  BsRole(DdsSession& session, int uavs, Counters& count) : session_(session), uavs_(uavs) {
+    formation_out_ = session.add_writer(Topic::kFormation, kPrefix + "formation");
     const Participant reader;
-    const int action_in = env.add_reader(
-        Topic::kAction, kPrefix + "action",
-        [&](Message&& m) {
-          ++count.actions;
-          env_side.answer(std::get<msg::UavAction>(m).slot(), false);
-        },
-        read_partition(reader, Topic::kAction));
-    const int formation_in =
-        env.add_reader(Topic::kFormation, kPrefix + "formation", [&](Message&& m) {
-          ++count.formations;
-          env_side.answer(std::get<msg::FormationUpdate>(m).slot(), true);
-        });
-
-    // The BS: the N-th status of a slot is the last (a UAV sends slot t+1's only after the
-    // formation of slot t reached the env), so a counter is enough.
-    const int formation_out = bs.add_writer(Topic::kFormation, kPrefix + "formation");
-    std::mutex bs_mutex;
-    int statuses_of_slot = 0;
-    const int status_in = bs.add_reader(
+    status_in_ = session.add_reader(
         Topic::kStatus, kPrefix + "status",
-        [&](Message&& m) {
+        [this, &count](Message&& m) {
           ++count.statuses;
-          std::lock_guard lock(bs_mutex);
-          if (++statuses_of_slot < uavs) return;
-          statuses_of_slot = 0;
+          std::lock_guard lock(mutex_);
+          if (++statuses_of_slot_ < uavs_) return;
+          statuses_of_slot_ = 0;
           msg::FormationUpdate f;
           f.run_id("floor");
           f.slot(std::get<msg::Status>(m).slot());
-          bs.write(formation_out, Message(f));
+          session_.write(formation_out_, Message(f));
         },
         read_partition(reader, Topic::kStatus));
-    const int bs_slot_in =
-        bs.add_reader(Topic::kSlot, kPrefix + "slot", [&](Message&&) { ++count.slot_starts; });
-
-    struct UavEnds {
-      int status_out, action_out, observation_in, slot_in;
-    };
-    std::vector<UavEnds> ends;
-    for (int i = 1; i <= uavs; ++i) {
-      DdsSession& u = *uav[static_cast<std::size_t>(i - 1)];
-      UavEnds e{u.add_writer(Topic::kStatus, kPrefix + "status", write_partition_of_uav(i)),
-                u.add_writer(Topic::kAction, kPrefix + "action", write_partition_of_uav(i)), -1,
-                -1};
-      e.observation_in = u.add_reader(
-          Topic::kObservation, kPrefix + "observation",
-          [&u, &count, e, i](Message&& m) {
-            const auto& o = std::get<msg::Observation>(m);
-            if (o.uav() != i) {
-              ++count.observations_foreign;
-              return;
-            }
-            ++count.observations;
-            msg::Status s;
-            s.run_id("floor");
-            s.uav(static_cast<std::uint16_t>(i));
-            s.slot(o.slot());
-            u.write(e.status_out, Message(s));
-            msg::UavAction a;
-            a.run_id("floor");
-            a.uav(static_cast<std::uint16_t>(i));
-            a.slot(o.slot());
-            u.write(e.action_out, Message(a));
-          },
-          uav_name(i));
-      e.slot_in =
-          u.add_reader(Topic::kSlot, kPrefix + "slot", [&](Message&&) { ++count.slot_starts; });
-      ends.push_back(e);
-    }
-
-    // Fast DDS drops what a writer sends before a volatile reader matched: start once all did.
-    auto all_matched = [&] {
-      bool ok = env.matched_readers(env_side.slot_writer()) == uavs + 1 &&
-                env.matched_writers(action_in) == uavs && env.matched_writers(formation_in) == 1 &&
-                bs.matched_readers(formation_out) == 1 && bs.matched_writers(status_in) == uavs &&
-                bs.matched_writers(bs_slot_in) == 1;
-      for (int i = 0; i < uavs && ok; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        DdsSession& u = *uav[k];
-        ok = env.matched_readers(env_side.observation_writers()[k]) == 1 &&
-             u.matched_readers(ends[k].status_out) == 1 &&
-             u.matched_readers(ends[k].action_out) == 1 &&
-             u.matched_writers(ends[k].observation_in) == 1 &&
-             u.matched_writers(ends[k].slot_in) == 1;
-      }
-      return ok;
-    };
-    const auto give_up = Clock::now() + kMatchTimeout;
-    while (!all_matched()) {
-      if (Clock::now() > give_up) {
-        throw std::runtime_error("slot-floor: the " + std::to_string(uavs + 2) +
-                                 " participants did not match within 60 s");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-
-    env_side.begin();
-    env_side.wait();
-    // The last slot's slot starts may still be on their way: count them before closing.
-    env.wait_for_acknowledgments(std::chrono::seconds(5));
-    took_us = env_side.took_us();
-    timed_s =
-        std::chrono::duration<double>(env_side.finished_at() - env_side.started_of_timed()).count();
+    slot_in_ = session.add_reader(Topic::kSlot, kPrefix + "slot",
+                                  [&count](Message&&) { ++count.slot_starts; });
   }
 
-  took_us.erase(took_us.begin(), took_us.begin() + kWarmUp);
-  const auto p = percentiles(took_us).value();
+  bool matched() const {
+    return session_.matched_readers(formation_out_) == 1 &&
+           session_.matched_writers(status_in_) == uavs_ && session_.matched_writers(slot_in_) == 1;
+  }
+
+ private:
+  DdsSession& session_;
+  const int uavs_;
+  int formation_out_ = -1, status_in_ = -1, slot_in_ = -1;
+  std::mutex mutex_;
+  int statuses_of_slot_ = 0;
+};
+
+// UAV `id`: answers its observation with a status and an action.
+class UavRole {
+ public:
+  UavRole(DdsSession& session, int id, Counters& count) : session_(session) {
+    status_out_ =
+        session.add_writer(Topic::kStatus, kPrefix + "status", write_partition_of_uav(id));
+    action_out_ =
+        session.add_writer(Topic::kAction, kPrefix + "action", write_partition_of_uav(id));
+    observation_in_ = session.add_reader(
+        Topic::kObservation, kPrefix + "observation",
+        [this, &count, id](Message&& m) {
+          const auto& o = std::get<msg::Observation>(m);
+          if (o.uav() != id) {
+            ++count.observations_foreign;
+            return;
+          }
+          ++count.observations;
+          msg::Status s;
+          s.run_id("floor");
+          s.uav(static_cast<std::uint16_t>(id));
+          s.slot(o.slot());
+          session_.write(status_out_, Message(s));
+          msg::UavAction a;
+          a.run_id("floor");
+          a.uav(static_cast<std::uint16_t>(id));
+          a.slot(o.slot());
+          session_.write(action_out_, Message(a));
+        },
+        uav_name(id));
+    slot_in_ = session.add_reader(Topic::kSlot, kPrefix + "slot",
+                                  [&count](Message&&) { ++count.slot_starts; });
+  }
+
+  bool matched() const {
+    return session_.matched_readers(status_out_) == 1 &&
+           session_.matched_readers(action_out_) == 1 &&
+           session_.matched_writers(observation_in_) == 1 &&
+           session_.matched_writers(slot_in_) == 1;
+  }
+
+ private:
+  DdsSession& session_;
+  int status_out_ = -1, action_out_ = -1, observation_in_ = -1, slot_in_ = -1;
+};
+
+void check_sizes(int uavs, int slots) {
+  if (uavs < 1) throw std::invalid_argument("slot-floor: uavs must be >= 1");
+  if (slots < 1) throw std::invalid_argument("slot-floor: slots must be >= 1");
+}
+
+// Fast DDS drops what a writer sends before a volatile reader matched: start once all did.
+template <class Matched>
+void wait_for_match(Matched matched, int participants) {
+  const auto give_up = Clock::now() + kMatchTimeout;
+  while (!matched()) {
+    if (Clock::now() > give_up) {
+      throw std::runtime_error("slot-floor: the " + std::to_string(participants) +
+                               " participants did not match within 60 s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// Waits until `done` holds; throws if no sample arrived for kQuietTimeout meanwhile. Looks every
+// 50 ms: a tighter poll would wake N + 1 processes a thousand times a second beside the flow it
+// measures, and when a role ends does not count.
+template <class Done>
+void wait_until(Done done, const Counters& count, const std::string& role) {
+  long seen = count.total();
+  auto heard = Clock::now();
+  while (!done()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (const long now = count.total(); now != seen) {
+      seen = now;
+      heard = Clock::now();
+    } else if (Clock::now() - heard > kQuietTimeout) {
+      throw std::runtime_error("slot-floor: " + role + " took nothing for 60 s");
+    }
+  }
+}
+
+// "uav 3" -> 3 if 1 <= 3 <= uavs; 0 otherwise.
+int uav_id_of(const std::string& role, int uavs) {
+  const std::string prefix = "uav ";
+  if (role.compare(0, prefix.size(), prefix) != 0) return 0;
+  int id = 0;
+  const char* first = role.data() + prefix.size();
+  const char* last = role.data() + role.size();
+  const auto [at, error] = std::from_chars(first, last, id);
+  return error == std::errc() && at == last && id >= 1 && id <= uavs ? id : 0;
+}
+
+}  // namespace
+
+SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
+  check_sizes(uavs, slots);
+  const dds::ScopedIntraprocessOff intraprocess_off;
+  Counters count;  // outlives the sessions, whose listener threads write it
+  SlotFloorShare share;
+  {
+    // Sessions[0] the env's, [1] the BS's, then the UAVs'; they go before the roles whose
+    // handlers their listener threads call.
+    std::vector<std::unique_ptr<DdsSession>> sessions;
+    sessions.push_back(
+        std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", "env"}));
+    sessions.push_back(
+        std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", "bs"}));
+    for (int i = 1; i <= uavs; ++i) {
+      sessions.push_back(
+          std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", uav_name(i)}));
+    }
+    DdsSession& env = *sessions[0];
+    EnvRole env_role(env, uavs, kWarmUp + slots, count);
+    BsRole bs_role(*sessions[1], uavs, count);
+    std::vector<std::unique_ptr<UavRole>> uav_roles;
+    for (int i = 1; i <= uavs; ++i) {
+      uav_roles.push_back(
+          std::make_unique<UavRole>(*sessions[static_cast<std::size_t>(i + 1)], i, count));
+    }
+    wait_for_match(
+        [&] {
+          bool ok = env_role.matched() && bs_role.matched();
+          for (const auto& u : uav_roles) ok = ok && u->matched();
+          return ok;
+        },
+        uavs + 2);
+    env_role.run();
+    // The last slot's slot starts may still be on their way: count them before closing.
+    env.wait_for_acknowledgments(std::chrono::seconds(5));
+    sessions.clear();
+    share.took_us = env_role.took_us();
+    share.timed_s = env_role.timed_s();
+  }
+  SlotFloorShare counted = count.share();
+  counted.took_us = std::move(share.took_us);
+  counted.timed_s = share.timed_s;
+  return combine_slot_floor({counted}, slots);
+}
+
+SlotFloorShare run_slot_floor_role(const DdsConfig& dds, const std::string& role, int uavs,
+                                   int slots) {
+  check_sizes(uavs, slots);
+  const int id = uav_id_of(role, uavs);
+  if (role != "env" && role != "bs" && id == 0) {
+    throw std::invalid_argument("slot-floor: no role '" + role + "' (env, bs or uav 1.." +
+                                std::to_string(uavs) + ")");
+  }
+  const dds::ScopedIntraprocessOff intraprocess_off;
+  Counters count;  // outlives the session, whose listener threads write it
+  const long stepped = kWarmUp + slots;
+  SlotFloorShare share;
+  // dds.discovery hubs as in a swarm: participant ids and peers from the swarm's topology, whose
+  // env, BS and UAVs exchange the floor's topics (its launcher is absent here).
+  std::optional<dds::HubPeers> hubs;
+  if (dds.discovery == "hubs") {
+    const std::vector<Participant> topology = swarm_topology(uavs, {false, false, false});
+    hubs = dds::HubPeers{participant_index(topology, role), discovery_peers(topology, role)};
+  }
+  // The session goes before the role whose handlers its listener threads call.
+  auto session = std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", role},
+                                              hubs ? &*hubs : nullptr);
+  if (role == "env") {
+    EnvRole env(*session, uavs, stepped, count);
+    wait_for_match([&] { return env.matched(); }, uavs + 2);
+    env.run();
+    session->wait_for_acknowledgments(std::chrono::seconds(5));
+    session.reset();
+    share.took_us = env.took_us();
+    share.timed_s = env.timed_s();
+  } else if (role == "bs") {
+    BsRole bs(*session, uavs, count);
+    wait_for_match([&] { return bs.matched(); }, uavs + 2);
+    wait_until([&] { return count.statuses == uavs * stepped && count.slot_starts == stepped; },
+               count, role);
+    session->wait_for_acknowledgments(std::chrono::seconds(5));
+    session.reset();
+  } else {
+    UavRole uav(*session, id, count);
+    wait_for_match([&] { return uav.matched(); }, uavs + 2);
+    wait_until([&] { return count.observations == stepped && count.slot_starts == stepped; }, count,
+               role);
+    session->wait_for_acknowledgments(std::chrono::seconds(5));
+    session.reset();
+  }
+  SlotFloorShare counted = count.share();
+  counted.took_us = std::move(share.took_us);
+  counted.timed_s = share.timed_s;
+  return counted;
+}
+
+SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, int slots) {
   SlotFloorResult r;
+  const SlotFloorShare* timed = nullptr;
+  for (const SlotFloorShare& s : shares) {
+    r.observations += s.observations;
+    r.observations_foreign += s.observations_foreign;
+    r.slot_starts += s.slot_starts;
+    r.statuses += s.statuses;
+    r.actions += s.actions;
+    r.formations += s.formations;
+    if (!s.took_us.empty()) timed = &s;
+  }
+  if (timed == nullptr || timed->took_us.size() != static_cast<std::size_t>(kWarmUp + slots)) {
+    throw std::invalid_argument("slot-floor: no share holds the times of " +
+                                std::to_string(kWarmUp + slots) + " slots");
+  }
+  std::vector<double> took_us(timed->took_us.begin() + kWarmUp, timed->took_us.end());
+  const auto p = percentiles(took_us).value();
   r.slot_us_p50 = p.p50;
   r.slot_us_p99 = p.p99;
   r.slots = slots;
-  r.slots_per_s = timed_s > 0 ? slots / timed_s : 0;
-  r.observations = count.observations;
-  r.observations_foreign = count.observations_foreign;
-  r.slot_starts = count.slot_starts;
-  r.statuses = count.statuses;
-  r.actions = count.actions;
-  r.formations = count.formations;
+  r.slots_per_s = timed->timed_s > 0 ? slots / timed->timed_s : 0;
   return r;
 }
 
