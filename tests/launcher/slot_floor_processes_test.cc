@@ -13,31 +13,19 @@
 
 #include "common/io/config.h"
 #include "tests/launcher/cli_util.h"
+#include "tests/transport/slot_floor_flow.h"
 
 namespace skyweave {
 namespace {
 
-// Each slot: N observations (one per UAV), N + 1 slot starts (the UAVs and the BS), N statuses,
-// N actions and one formation, over the 10 warm-up slots and the timed ones.
 TEST(SlotFloorProcesses, EachParticipantInAProcessOfItsOwnDeliversExactlyTheFlow) {
   // dds.domain 0: the floor picks a domain with its hub ports free (auto discovery: hubs).
-  Config config = load_config(testing::kPaper, {"dds.transport=udp"});
+  const Config config = load_config(testing::kPaper, {"dds.transport=udp"});
   const int uavs = 3, slots = 30;
-  const SlotFloorResult r = measure_slot_floor_processes(config, uavs, slots, SKYWEAVE_BINARY);
-  const long stepped = 10 + slots;
-  EXPECT_EQ(r.slots, slots);
-  EXPECT_EQ(r.observations, uavs * stepped);
-  EXPECT_EQ(r.observations_foreign, 0);
-  EXPECT_EQ(r.slot_starts, (uavs + 1) * stepped);
-  EXPECT_EQ(r.statuses, uavs * stepped);
-  EXPECT_EQ(r.actions, uavs * stepped);
-  EXPECT_EQ(r.formations, stepped);
-  EXPECT_GT(r.slot_us_p50, 0);
-  EXPECT_GE(r.slot_us_p99, r.slot_us_p50);
-  EXPECT_GT(r.slots_per_s, 0);
+  testing::expect_flow_of_each_slot(
+      measure_slot_floor_processes(config, uavs, slots, SKYWEAVE_BINARY), uavs, slots);
 }
 
-// A program that says what it was asked and fails, in place of skyweave.
 TEST(SlotFloorProcesses, AParticipantThatFailsIsNamedWithWhatItSaid) {
   const std::filesystem::path program =
       std::filesystem::temp_directory_path() / ("floor-fails-" + std::to_string(getpid()));

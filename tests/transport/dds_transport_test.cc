@@ -26,6 +26,7 @@
 #include "common/transport/dds/outlets.h"
 #include "common/transport/dds/pingpong.h"
 #include "common/transport/dds/slot_floor.h"
+#include "tests/transport/slot_floor_flow.h"
 
 namespace skyweave {
 namespace {
@@ -430,17 +431,7 @@ TEST(DdsSlotFloor, DeliversExactlyTheFlowOfEachSlot) {
   DdsConfig dds;
   dds.domain = 100 + getpid() % 100;
   const int uavs = 3, slots = 40;
-  const SlotFloorResult r = measure_slot_floor(dds, uavs, slots);
-  const long stepped = 10 + slots;
-  EXPECT_EQ(r.slots, slots);
-  EXPECT_EQ(r.observations, uavs * stepped);
-  EXPECT_EQ(r.observations_foreign, 0);
-  EXPECT_EQ(r.slot_starts, (uavs + 1) * stepped);
-  EXPECT_EQ(r.statuses, uavs * stepped);
-  EXPECT_EQ(r.actions, uavs * stepped);
-  EXPECT_EQ(r.formations, stepped);
-  EXPECT_GT(r.slot_us_p50, 0);
-  EXPECT_GE(r.slot_us_p99, r.slot_us_p50);
+  testing::expect_flow_of_each_slot(measure_slot_floor(dds, uavs, slots), uavs, slots);
 }
 
 TEST(DdsSlotFloor, RefusesAnEmptySwarm) {
