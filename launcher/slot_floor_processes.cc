@@ -118,8 +118,9 @@ SlotFloorResult measure_slot_floor_processes(const Config& config, int uavs, int
         // The failure names its child first ("uav 2 was killed by ...").
         std::string said;
         for (const ChildSpec& c : children) {
-          if (failure->compare(0, c.name.size() + 1, c.name + " ") == 0)
+          if (failure->compare(0, c.name.size() + 1, c.name + " ") == 0) {
             said = last_line(c.log_file);
+          }
         }
         supervisor.stop_all();
         // The logs stay for a look at the whole story.
