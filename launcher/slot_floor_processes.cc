@@ -13,10 +13,9 @@
 #include <vector>
 
 #include "common/io/run_directory.h"
-#include "common/transport/dds/hub_discovery.h"
 #include "common/transport/topology.h"
-#include "launcher/domain_lock.h"
 #include "launcher/supervisor.h"
+#include "launcher/swarm_run.h"
 
 namespace skyweave {
 
@@ -31,12 +30,6 @@ std::string last_line(const fs::path& log) {
     if (!line.empty()) last = line;
   }
   return last;
-}
-
-std::string file_name_of(const std::string& role) {
-  std::string name = role;
-  for (char& ch : name) ch = ch == ' ' ? '-' : ch;
-  return name;
 }
 
 }  // namespace
@@ -75,33 +68,21 @@ SlotFloorResult measure_slot_floor_processes(const Config& config, int uavs, int
   const fs::path dir = fs::temp_directory_path() / ("skyweave-floor-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const RunDirectory files(dir);
-  // Discovery as the swarm's on this host: hubs unless shared memory alone, a discovery server
-  // or simple discovery was asked for; a domain with the participants' hub ports free, held
-  // until the floor's processes are gone.
+  // Discovery as a swarm's on this host (the floor's participants take no XML profile) and, for
+  // hubs, a domain with the participants' ports free, held until the floor's processes are gone.
   Config floor = config;
-  if (floor.dds.discovery == "auto") {
-    floor.dds.discovery =
-        floor.dds.transport == "shm" || !floor.dds.discovery_server.empty() ? "simple" : "hubs";
-  }
-  auto take_domain = [&]() -> std::optional<DomainLock> {
-    for (int domain = 1; domain <= 200; ++domain) {
-      std::optional<DomainLock> held = DomainLock::try_take(domain);
-      if (held && dds::hub_ports_free(domain, uavs + 2)) {
-        floor.dds.domain = domain;
-        return held;
-      }
-    }
-    throw std::runtime_error("slot-floor: no domain in 1..200 has the UDP ports of " +
-                             std::to_string(uavs + 2) + " participants free");
-  };
-  const std::optional<DomainLock> lock =
-      floor.dds.discovery == "hubs" && floor.dds.domain == 0 ? take_domain() : std::nullopt;
+  floor.dds.discovery = pick_discovery(floor.dds, dds::default_profile_discovery(""));
+  const PickedDomain picked = floor.dds.discovery == "hubs"
+                                  ? pick_domain(floor.dds.domain, uavs + 2, floor.dds.discovery,
+                                                std::hash<std::string>{}(dir.string()))
+                                  : PickedDomain{floor.dds.domain, std::nullopt};
+  floor.dds.domain = picked.domain;
   files.write_file("config.yaml", to_yaml(floor));
   std::vector<std::string> roles = {"env", "bs"};
   for (int i = 1; i <= uavs; ++i) roles.push_back(uav_name(i));
   std::vector<ChildSpec> children;
   for (const std::string& role : roles) {
-    const std::string stem = file_name_of(role);
+    const std::string stem = role_file_stem(role);
     children.push_back({role,
                         {program, "bench", "slot-floor", "--config", (dir / "config.yaml").string(),
                          "--uavs", std::to_string(uavs), "--slots", std::to_string(slots), "--role",
@@ -131,7 +112,7 @@ SlotFloorResult measure_slot_floor_processes(const Config& config, int uavs, int
     }
   }
   for (const std::string& role : roles) {
-    const fs::path file = dir / (file_name_of(role) + ".json");
+    const fs::path file = dir / (role_file_stem(role) + ".json");
     std::ifstream in(file);
     std::stringstream text;
     text << in.rdbuf();

@@ -43,51 +43,37 @@ std::string make_run_id() {
          std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count());
 }
 
-// dds.discovery auto: every process of this swarm is on this host, so hub discovery (N instead of
-// N^2 participant pairs) unless the transport has no UDP, a discovery server was asked for, or
-// the XML profile has a discovery of its own (a server's client, say), which hubs would replace.
+}  // namespace
+
 std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& profile) {
   if (dds.discovery != "auto") return dds.discovery;
   if (dds.transport == "shm" || !dds.discovery_server.empty() || !profile.simple) return "simple";
   return dds.transport == "default" && !profile.udpv4 ? "simple" : "hubs";
 }
 
-// dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
-// not share a domain; Fast DDS maps domains above 232 to invalid UDP ports. With hub discovery
-// every process has fixed ports, so a domain whose ports another run holds is passed over, and
-// the domain is held (DomainLock) until the swarm's last process has ended.
-struct PickedDomain {
-  int domain = 0;
-  std::optional<DomainLock> lock;
-};
-
-PickedDomain pick_domain(const Config& c, const std::string& run_id, const std::string& discovery) {
-  if (c.dds.domain != 0) return {c.dds.domain, std::nullopt};
-  const std::size_t hash = std::hash<std::string>{}(run_id);
-  // Participant ids are topology indices (topology.h participant_index).
-  const int participants = static_cast<int>(swarm_topology(c.scenario.uavs.count).size());
-  if (discovery != "hubs") return {1 + static_cast<int>(hash % 200), std::nullopt};
+PickedDomain pick_domain(int domain, int participants, const std::string& discovery,
+                         std::size_t start) {
+  if (domain != 0) return {domain, std::nullopt};
+  if (discovery != "hubs") return {1 + static_cast<int>(start % 200), std::nullopt};
   // Domains whose hub ports lie below the ephemeral range first: there no other socket can take
-  // them between this check and the participants' binds. The run id's hash picks where among
-  // them to start, so that launchers rarely contend for one lock.
+  // them between this check and the participants' binds. `start` picks where among them to
+  // begin, so that launchers rarely contend for one lock.
   std::vector<int> below, above;
-  for (int domain = 1; domain <= 200; ++domain) {
-    (dds::hub_ports_below_ephemeral(domain, participants) ? below : above).push_back(domain);
+  for (int d = 1; d <= 200; ++d) {
+    (dds::hub_ports_below_ephemeral(d, participants) ? below : above).push_back(d);
   }
   for (const std::vector<int>* candidates : {&below, &above}) {
     for (std::size_t k = 0; k < candidates->size(); ++k) {
-      const int domain = (*candidates)[(hash + k) % candidates->size()];
-      auto lock = DomainLock::try_take(domain);
+      const int d = (*candidates)[(start + k) % candidates->size()];
+      auto lock = DomainLock::try_take(d);
       if (!lock) continue;  // another launcher's swarm is on it, or about to be
-      if (dds::hub_ports_free(domain, participants)) return {domain, std::move(lock)};
+      if (dds::hub_ports_free(d, participants)) return {d, std::move(lock)};
     }
   }
   throw std::runtime_error("dds.domain: no domain in 1..200 has the UDP ports of " +
                            std::to_string(participants) +
                            " participants free for dds.discovery hubs; set dds.discovery simple");
 }
-
-}  // namespace
 
 std::string swarm_transport(const DdsConfig& dds, bool restart_on_failure) {
   if (!restart_on_failure) return dds.transport;
@@ -119,7 +105,10 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   config.dds.transport = swarm_transport(base.dds, options.restart_on_failure);
   config.dds.discovery = pick_discovery(config.dds, profile);
   // Held until the swarm is over: no other launcher takes the domain meanwhile.
-  const PickedDomain picked = pick_domain(base, run_id, config.dds.discovery);
+  // Participant ids are topology indices (topology.h participant_index).
+  const PickedDomain picked = pick_domain(
+      base.dds.domain, static_cast<int>(swarm_topology(base.scenario.uavs.count).size()),
+      config.dds.discovery, std::hash<std::string>{}(run_id));
   config.dds.domain = picked.domain;
   const int n = config.scenario.uavs.count;
 
@@ -172,8 +161,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
     if (!options.dds_profile.empty())
       argv.insert(argv.end(), {"--dds-profile", options.dds_profile});
     argv.insert(argv.end(), extra.begin(), extra.end());
-    std::string file = name;
-    for (char& ch : file) ch = ch == ' ' ? '-' : ch;
+    const std::string file = role_file_stem(name);
     if (options.restart_on_failure) {
       journal_of[name] = journals / (file + ".journal");
       argv.insert(argv.end(), {"--journal", journal_of[name].string()});

@@ -6,11 +6,15 @@
 // shared-memory segments and exits non-zero.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 
 #include "common/io/config.h"
 #include "common/protocol/episode_schedule.h"
+#include "common/transport/dds/profiles.h"
 #include "launcher/command.h"
+#include "launcher/domain_lock.h"
 
 namespace skyweave {
 
@@ -44,6 +48,25 @@ void run_swarm(const Config& config, const SwarmOptions& options);
 // which are never given back, so their later samples to others stall (docs/protocol.md, "Crash
 // survival"). So `default` becomes `udp` there and `shm` is refused (std::invalid_argument).
 std::string swarm_transport(const DdsConfig& dds, bool restart_on_failure);
+
+// dds.discovery auto: every process of this swarm is on this host, so hub discovery (N instead of
+// N^2 participant pairs) unless the transport has no UDP, a discovery server was asked for, or
+// the XML profile has a discovery of its own (a server's client, say), which hubs would replace.
+// Any other value is returned as it is.
+std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& profile);
+
+// dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
+// not share a domain; Fast DDS maps domains above 232 to invalid UDP ports. With hub discovery
+// every process has fixed ports (participant ids 0 .. participants-1), so a domain whose ports
+// another run holds is passed over, and the domain is held (DomainLock) until the run's last
+// process has ended. `start` (a hash of the run) spreads launchers over the domains. A `domain`
+// other than 0 is kept. Throws std::runtime_error when no domain in 1..200 has the ports free.
+struct PickedDomain {
+  int domain = 0;
+  std::optional<DomainLock> lock;
+};
+PickedDomain pick_domain(int domain, int participants, const std::string& discovery,
+                         std::size_t start);
 
 // `skyweave swarm` on `app`: the run options (common_options.h), --policy and the options of
 // the processes.

@@ -86,5 +86,10 @@ int participant_index(const std::vector<Participant>& all, const std::string& se
 std::vector<int> discovery_peers(const std::vector<Participant>& all, const std::string& self);
 
 inline std::string uav_name(int id) { return "uav " + std::to_string(id); }
+// A role's name in file names (logs, journals, certificates): "uav 3" -> "uav-3".
+inline std::string role_file_stem(std::string role) {
+  for (char& ch : role) ch = ch == ' ' ? '-' : ch;
+  return role;
+}
 
 }  // namespace skyweave

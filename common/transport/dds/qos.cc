@@ -20,6 +20,7 @@
 
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
+#include "common/transport/topology.h"
 #include "common/transport/writer_binding.h"
 
 namespace skyweave::dds {
@@ -147,17 +148,11 @@ bool data_sharing_allowed(const DdsConfig& dds) {
 
 namespace {
 
-// A role's files in dds.security.dir: "uav 3" -> uav-3.pem, uav-3.key, uav-3.permissions.p7s.
-std::string security_file_stem(const std::string& role) {
-  std::string stem = role;
-  for (char& ch : stem) ch = ch == ' ' ? '-' : ch;
-  return stem;
-}
-
 void apply_security(fdds::DomainParticipantQos& qos, const std::string& dir,
                     const std::string& role) {
   const std::filesystem::path folder(dir);
-  const std::string stem = security_file_stem(role);
+  // "uav 3" -> uav-3.pem, uav-3.key, uav-3.permissions.p7s.
+  const std::string stem = role_file_stem(role);
   auto file = [&](const std::string& name) {
     const std::filesystem::path path = folder / name;
     if (!std::filesystem::is_regular_file(path)) {

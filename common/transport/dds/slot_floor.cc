@@ -35,8 +35,12 @@ struct Counters {
   std::atomic<long> observations{0}, observations_foreign{0}, slot_starts{0}, statuses{0},
       actions{0}, formations{0};
 
-  SlotFloorShare share() const {
+  // Read once the sessions are gone (no listener thread writes any more); the env adds its slot
+  // times.
+  SlotFloorShare share(std::vector<double> took_us = {}, double timed_s = 0) const {
     SlotFloorShare s;
+    s.took_us = std::move(took_us);
+    s.timed_s = timed_s;
     s.observations = observations;
     s.observations_foreign = observations_foreign;
     s.slot_starts = slot_starts;
@@ -297,7 +301,8 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
   check_sizes(uavs, slots);
   const dds::ScopedIntraprocessOff intraprocess_off;
   Counters count;  // outlives the sessions, whose listener threads write it
-  SlotFloorShare share;
+  std::vector<double> took_us;
+  double timed_s = 0;
   {
     // Sessions[0] the env's, [1] the BS's, then the UAVs'; they go before the roles whose
     // handlers their listener threads call.
@@ -329,13 +334,10 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
     // The last slot's slot starts may still be on their way: count them before closing.
     env.wait_for_acknowledgments(std::chrono::seconds(5));
     sessions.clear();
-    share.took_us = env_role.took_us();
-    share.timed_s = env_role.timed_s();
+    took_us = env_role.took_us();
+    timed_s = env_role.timed_s();
   }
-  SlotFloorShare counted = count.share();
-  counted.took_us = std::move(share.took_us);
-  counted.timed_s = share.timed_s;
-  return combine_slot_floor({counted}, slots);
+  return combine_slot_floor({count.share(std::move(took_us), timed_s)}, slots);
 }
 
 SlotFloorShare run_slot_floor_role(const DdsConfig& dds, const std::string& role, int uavs,
@@ -349,7 +351,6 @@ SlotFloorShare run_slot_floor_role(const DdsConfig& dds, const std::string& role
   const dds::ScopedIntraprocessOff intraprocess_off;
   Counters count;  // outlives the session, whose listener threads write it
   const long stepped = kWarmUp + slots;
-  SlotFloorShare share;
   // dds.discovery hubs as in a swarm: participant ids and peers from the swarm's topology, whose
   // env, BS and UAVs exchange the floor's topics (its launcher is absent here).
   std::optional<dds::HubPeers> hubs;
@@ -357,36 +358,35 @@ SlotFloorShare run_slot_floor_role(const DdsConfig& dds, const std::string& role
     const std::vector<Participant> topology = swarm_topology(uavs, {false, false, false});
     hubs = dds::HubPeers{participant_index(topology, role), discovery_peers(topology, role)};
   }
-  // The session goes before the role whose handlers its listener threads call.
+  // The session goes before the role whose handlers its listener threads call: each branch ends
+  // it (its last answers acknowledged) while its role is still alive.
   auto session = std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", role},
                                               hubs ? &*hubs : nullptr);
+  auto end_session = [&] {
+    session->wait_for_acknowledgments(std::chrono::seconds(5));
+    session.reset();
+  };
   if (role == "env") {
     EnvRole env(*session, uavs, stepped, count);
     wait_for_match([&] { return env.matched(); }, uavs + 2);
     env.run();
-    session->wait_for_acknowledgments(std::chrono::seconds(5));
-    session.reset();
-    share.took_us = env.took_us();
-    share.timed_s = env.timed_s();
-  } else if (role == "bs") {
+    end_session();
+    return count.share(env.took_us(), env.timed_s());
+  }
+  if (role == "bs") {
     BsRole bs(*session, uavs, count);
     wait_for_match([&] { return bs.matched(); }, uavs + 2);
     wait_until([&] { return count.statuses == uavs * stepped && count.slot_starts == stepped; },
                count, role);
-    session->wait_for_acknowledgments(std::chrono::seconds(5));
-    session.reset();
-  } else {
-    UavRole uav(*session, id, count);
-    wait_for_match([&] { return uav.matched(); }, uavs + 2);
-    wait_until([&] { return count.observations == stepped && count.slot_starts == stepped; }, count,
-               role);
-    session->wait_for_acknowledgments(std::chrono::seconds(5));
-    session.reset();
+    end_session();
+    return count.share();
   }
-  SlotFloorShare counted = count.share();
-  counted.took_us = std::move(share.took_us);
-  counted.timed_s = share.timed_s;
-  return counted;
+  UavRole uav(*session, id, count);
+  wait_for_match([&] { return uav.matched(); }, uavs + 2);
+  wait_until([&] { return count.observations == stepped && count.slot_starts == stepped; }, count,
+             role);
+  end_session();
+  return count.share();
 }
 
 SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, int slots) {
