@@ -129,6 +129,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"slot_latency_us", {{"p50", p50}, {"p99", s["slot_latency_us"]["p99"]}}},
       {"bytes_per_slot", slots > 0 ? bytes / slots : 0.0},
       {"restart", o.restart_on_failure ? "on-failure" : "never"},
+      {"endpoint_discovery", config.dds.endpoint_discovery},
       {"journal_bytes_per_slot", slots > 0 ? journal_bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},

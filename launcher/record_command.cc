@@ -171,6 +171,13 @@ void run_record(const RecordOptions& o) {
   InterruptFlag interrupt;
   const RunToJoin run = run_to_join(o, interrupt);
   const DdsConfig& dds = run.config.dds;
+  if (dds.endpoint_discovery == "static") {
+    throw std::invalid_argument(
+        "record: run " + run.run_id +
+        " has dds.endpoint_discovery static: its processes tell only each other of their readers "
+        "and writers, and a recorder's would never match; record a run with simple endpoint "
+        "discovery");
+  }
   const int uavs = run.config.scenario.uavs.count;
   // env, bs and every UAV send their final metrics last (the collector sends none).
   const std::size_t processes = static_cast<std::size_t>(uavs) + 2;

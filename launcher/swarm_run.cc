@@ -22,6 +22,7 @@
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
 #include "common/transport/dds/shm_cleanup.h"
+#include "common/transport/dds/static_discovery.h"
 #include "common/transport/topology.h"
 #include "launcher/collect_run.h"
 #include "launcher/collector.h"
@@ -104,6 +105,8 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
   config.dds.transport = swarm_transport(base.dds, options.restart_on_failure);
   config.dds.discovery = pick_discovery(config.dds, profile);
+  // Refused here rather than by every child once it started (auto may not have become hubs).
+  dds::check_endpoint_discovery(config.dds);
   // Held until the swarm is over: no other launcher takes the domain meanwhile.
   // Participant ids are topology indices (topology.h participant_index).
   const PickedDomain picked = pick_domain(
@@ -119,8 +122,9 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   record_run(run, config, record,
              resume ? std::optional(options.start.train_episodes) : std::nullopt);
   // What another DDS program needs to join (run.json has it too); one line, before any child.
-  spdlog::info("swarm: run {} on DDS domain {}, discovery {}{}", run_id, config.dds.domain,
+  spdlog::info("swarm: run {} on DDS domain {}, discovery {}{}{}", run_id, config.dds.domain,
                config.dds.discovery,
+               config.dds.endpoint_discovery == "static" ? ", static endpoint discovery" : "",
                config.dds.extra_readers > 0
                    ? ", waiting for " + std::to_string(config.dds.extra_readers) +
                          " extra reader(s) before the first slot"

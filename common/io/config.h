@@ -60,6 +60,12 @@ struct DdsConfig {
   // exchanges samples with, on fixed ports (common/transport/topology.h discovery_peers);
   // auto: hubs for the processes `skyweave swarm` starts (one host), simple otherwise.
   std::string discovery = "auto";
+  // How participants learn of each other's endpoints once they found each other: simple (Fast
+  // DDS's SEDP: every reader and writer announced and acknowledged, O(N) messages per hub) or
+  // static (each process derives every peer's endpoints from the run's topology; nothing
+  // announced: docs/protocol.md "Static endpoint discovery"). static needs dds.discovery hubs and
+  // leaves out recorders, extra readers and DDS Security.
+  std::string endpoint_discovery = "simple";
   // Participants that are not the run's own processes (a recorder, another vendor's subscriber)
   // whose readers every writer of the run must have matched before the first slot
   // (docs/protocol.md, "Extra readers"); 0 = wait for the run's own processes only.

@@ -175,6 +175,23 @@ void check_discovery(const ConfigDraft& d) {
   }
 }
 
+// Static endpoint discovery tells the run's own participants, and no other, of each other's
+// endpoints: it rides on hub discovery's fixed participants, and whatever joins from outside or
+// must authenticate its endpoints (a recorder, extra readers, DDS Security) would never match.
+void check_endpoint_discovery(const ConfigDraft& d) {
+  const DdsConfig& dds = d.config.dds;
+  if (dds.endpoint_discovery != "static") return;
+  const Origin& origin = d.origins.at("dds.endpoint_discovery");
+  const auto fail = [&](const std::string& why) {
+    config_fail(origin, "dds.endpoint_discovery", "static " + why, "simple");
+  };
+  if (dds.discovery == "simple") fail("needs dds.discovery hubs (or auto), not simple");
+  if (dds.transport == "shm") fail("needs dds.discovery hubs, which dds.transport shm leaves out");
+  if (!dds.discovery_server.empty()) fail("does not go with dds.discovery_server");
+  if (dds.extra_readers > 0) fail("leaves out the dds.extra_readers: they would never match");
+  if (!dds.security_dir.empty()) fail("does not go with dds.security.dir (DDS Security)");
+}
+
 // Fast DDS refuses a UDP transport whose receive buffer is smaller than its largest message
 // (65500 bytes): the participant would not start.
 void check_udp_receive_buffer(const ConfigDraft& d) {
@@ -202,6 +219,7 @@ void check_lost(const ConfigDraft& d) {
 Config resolve_config(ConfigDraft draft) {
   check_area(draft);
   check_discovery(draft);
+  check_endpoint_discovery(draft);
   check_udp_receive_buffer(draft);
   check_lost(draft);
   resolve_learned_formation(draft);

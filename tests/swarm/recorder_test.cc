@@ -190,6 +190,21 @@ TEST(Recorder, SwarmWaitsForTheExtraReaderAndNamesItWhenNoneComes) {
       << "a slot ran without the extra reader";
 }
 
+// Static endpoint discovery tells no participant outside the run of the run's endpoints: the
+// recorder says so instead of waiting for samples that cannot come.
+TEST(Recorder, RefusesARunWithStaticEndpointDiscovery) {
+  const fs::path dir = scratch("recorder-static");
+  const auto record =
+      run_skyweave("record --config " + kPaper + " --run-id static-run " +
+                   "--set dds.endpoint_discovery=static --out " + (dir / "r.jsonl").string());
+  EXPECT_EQ(record.exit_code, 2) << record.output;
+  EXPECT_NE(record.output.find("record: run static-run has dds.endpoint_discovery static"),
+            std::string::npos)
+      << record.output;
+  EXPECT_FALSE(fs::exists(dir / "r.jsonl"));
+  EXPECT_FALSE(fs::exists(dir / "r.jsonl.tmp"));
+}
+
 // Debian's Cyclone DDS (cyclonedds-dev for the library and headers, cyclonedds-tools for idlc),
 // installed when missing: the suite runs as root on a fresh machine.
 bool cyclone_installed() {

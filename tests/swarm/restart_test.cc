@@ -40,7 +40,17 @@ const std::string kArgs =
 const char* const kResults[] = {"episodes.csv", "slots.csv", "eval.csv", "decisions.csv",
                                 "checkpoints/checkpoint.bin"};
 
-class RoleKilled : public ::testing::TestWithParam<const char*> {
+// The role killed, and the run's dds.endpoint_discovery: the process started again must be
+// matched again either way.
+struct Killed {
+  const char* role;
+  const char* endpoints = "simple";
+  friend void PrintTo(const Killed& k, std::ostream* os) {
+    *os << k.role << ", " << k.endpoints << " endpoint discovery";
+  }
+};
+
+class RoleKilled : public ::testing::TestWithParam<Killed> {
  protected:
   static void SetUpTestSuite() {
     sim_ = scratch("restart-sim");
@@ -52,17 +62,18 @@ class RoleKilled : public ::testing::TestWithParam<const char*> {
 fs::path RoleKilled::sim_;
 
 TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
-  const std::string role = GetParam();  // "env", "bs", "uav 2"
+  const std::string role = GetParam().role;  // "env", "bs", "uav 2"
+  const std::string endpoints = GetParam().endpoints;
   std::string file = role;
   for (char& c : file) c = c == ' ' ? '-' : c;
-  const fs::path dir = scratch("restart-" + file), run = dir / "run";
+  const fs::path dir = scratch("restart-" + file + "-" + endpoints), run = dir / "run";
   const std::string run_id = "restart-" + file + "-" + std::to_string(::getpid());
   const std::vector<std::string> shm_before = list_fastdds_shm_segments();
 
   testing::CommandResult swarm;
   std::thread launcher([&] {
-    swarm =
-        testing::run_skyweave("swarm " + kArgs + " --run-id " + run_id + " --out " + run.string());
+    swarm = testing::run_skyweave("swarm " + kArgs + " --set dds.endpoint_discovery=" + endpoints +
+                                  " --run-id " + run_id + " --out " + run.string());
   });
   // Killed once its journal reaches episode 1, slot 12: mid-episode, after a policy sync and a
   // checkpoint-free stretch, so the restart has both training and stepping to replay. The BS at
@@ -120,10 +131,14 @@ TEST_P(RoleKilled, IsRestartedAndTheRunEndsByteIdenticalToSim) {
   EXPECT_TRUE(left.empty()) << left.size() << " new files in /dev/shm, e.g. " << *left.begin();
 }
 
-INSTANTIATE_TEST_SUITE_P(Roles, RoleKilled, ::testing::Values("env", "bs", "uav 2"),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                           std::string name = info.param;
-                           return name == "uav 2" ? std::string("uav2") : name;
+INSTANTIATE_TEST_SUITE_P(Roles, RoleKilled,
+                         ::testing::Values(Killed{"env"}, Killed{"bs"}, Killed{"uav 2"},
+                                           Killed{"uav 2", "static"}),
+                         [](const ::testing::TestParamInfo<Killed>& info) {
+                           std::string name = info.param.role;
+                           if (name == "uav 2") name = "uav2";
+                           const std::string e = info.param.endpoints;
+                           return e == "simple" ? name : name + "_static_endpoints";
                          });
 
 }  // namespace

@@ -41,8 +41,10 @@ struct Case {
   const char* transport;
   const char* discovery = "auto";
   const char* restart = "never";
+  const char* endpoints = "simple";  // dds.endpoint_discovery
   friend void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.uavs << " UAVs, " << c.transport << ", " << c.discovery << ", restart " << c.restart;
+    *os << c.uavs << " UAVs, " << c.transport << ", " << c.discovery << ", restart " << c.restart
+        << ", " << c.endpoints << " endpoint discovery";
   }
 };
 
@@ -51,9 +53,10 @@ class SwarmEqualsSim : public ::testing::TestWithParam<Case> {};
 TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   const Case c = GetParam();
   const fs::path dir = scratch("swarm-" + std::to_string(c.uavs) + "-" + c.transport + "-" +
-                               c.discovery + "-" + c.restart);
+                               c.discovery + "-" + c.restart + "-" + c.endpoints);
   const std::string args = common_args(c.uavs, std::string("--set dds.transport=") + c.transport +
-                                                   " --set dds.discovery=" + c.discovery);
+                                                   " --set dds.discovery=" + c.discovery +
+                                                   " --set dds.endpoint_discovery=" + c.endpoints);
   const auto sim = run_skyweave("sim " + args + " --out " + (dir / "sim").string());
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   const auto swarm = run_skyweave("swarm " + args + " --restart " + c.restart + " --out " +
@@ -101,13 +104,16 @@ INSTANTIATE_TEST_SUITE_P(Cases, SwarmEqualsSim,
                          ::testing::Values(Case{1, "default"}, Case{3, "default"},
                                            Case{8, "default"}, Case{3, "udp"}, Case{3, "shm"},
                                            Case{8, "default", "simple"},
-                                           Case{3, "default", "auto", "on-failure"}),
+                                           Case{3, "default", "auto", "on-failure"},
+                                           Case{8, "default", "auto", "on-failure", "static"}),
                          [](const auto& info) {
                            const std::string d = info.param.discovery;
                            const std::string r = info.param.restart;
+                           const std::string e = info.param.endpoints;
                            return "N" + std::to_string(info.param.uavs) + "_" +
                                   info.param.transport + (d == "auto" ? "" : "_" + d) +
-                                  (r == "never" ? "" : "_restart");
+                                  (r == "never" ? "" : "_restart") +
+                                  (e == "simple" ? "" : "_static_endpoints");
                          });
 
 TEST(Swarm, RestartOnFailureRefusesTheSharedMemoryTransportBeforeAnythingStarts) {

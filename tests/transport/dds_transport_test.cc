@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -152,12 +153,19 @@ class RoleThread {
   std::thread thread_;
 };
 
-void exchange(const std::string& transport, int test) {
-  const auto env_options = options_for("env", transport, test);
+// `adjust` changes both processes' options alike.
+void exchange(const std::string& transport, int test,
+              const std::function<void(DdsOptions&)>& adjust = {}) {
+  auto env_options = options_for("env", transport, test);
+  auto uav_options = options_for("uav 1", transport, test);
+  if (adjust) {
+    adjust(env_options);
+    adjust(uav_options);
+  }
   EnvRole env(env_options.run_id, 100, 0);
   UavRole uav(env_options.run_id, 100, 100);
   TransportStats env_stats, uav_stats;
-  RoleThread uav_thread(uav, options_for("uav 1", transport, test), &uav_stats);
+  RoleThread uav_thread(uav, uav_options, &uav_stats);
   RoleThread env_thread(env, env_options, &env_stats);
   EXPECT_NO_THROW(env_thread.join());
   ASSERT_NO_THROW(uav_thread.join());
@@ -195,6 +203,34 @@ TEST(DdsTransport, ExchangeOverSharedMemory) {
 TEST(DdsTransport, ExchangeOverUdp) {
   const dds::ScopedIntraprocessOff off;
   exchange("udp", 3);
+}
+
+// Hub discovery finds the participants; static endpoint discovery matches their endpoints from
+// the topology alone, and the exchange is the same.
+TEST(DdsTransport, ExchangeWithStaticEndpointDiscovery) {
+  int domain = 100 + getpid() % 100;
+  while (!dds::hub_ports_free(domain, 2) && domain < 232) ++domain;
+  exchange("udp", 9, [domain](DdsOptions& o) {
+    o.dds.domain = domain;
+    o.dds.discovery = "hubs";
+    o.dds.endpoint_discovery = "static";
+  });
+}
+
+TEST(DdsTransport, StaticEndpointDiscoveryWithoutHubsIsRefused) {
+  DdsOptions o = options_for("env", "default", 10);
+  o.dds.discovery = "simple";
+  o.dds.endpoint_discovery = "static";
+  EnvRole env(o.run_id, 1, 0);
+  try {
+    run_role_over_dds(env, o);
+    FAIL() << "ran without hub discovery";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dds.endpoint_discovery static needs hub discovery"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("dds.discovery simple"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DdsTransport, DelayHoldsSampleBack) {

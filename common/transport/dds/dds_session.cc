@@ -200,6 +200,20 @@ struct DdsSession::Impl {
   std::map<std::string, fdds::Topic*> topics;
   std::vector<Writer> writers;
   std::vector<Reader> readers;
+  std::optional<ParticipantEndpoints> own_static;  // static endpoint discovery: the ids to take
+
+  // Under static endpoint discovery, the endpoint takes the id its peers were told of.
+  void number(fdds::RTPSEndpointQos& endpoint, bool writer, Topic kind, const std::string& topic,
+              const std::string& partition) const {
+    if (!own_static) return;
+    if (topic != topic_name(kind)) {
+      throw std::logic_error("dds: static endpoint discovery describes " +
+                             std::string(topic_name(kind)) + ", not " + topic);
+    }
+    const int id = endpoint_id(*own_static, writer, kind, partition);
+    endpoint.user_defined_id = static_cast<std::int16_t>(id);
+    endpoint.entity_id = static_cast<std::int16_t>(id);
+  }
 
   fdds::Topic* topic(Topic kind, const std::string& name) {
     const int k = static_cast<int>(kind);
@@ -265,13 +279,15 @@ struct DdsSession::Impl {
 };
 
 DdsSession::DdsSession(const DdsConfig& dds, const std::string& profile_file,
-                       const ParticipantIdentity& who, const HubPeers* hubs)
+                       const ParticipantIdentity& who, const HubPeers* hubs,
+                       const StaticPeers* told)
     : impl_(std::make_unique<Impl>()) {
   impl_->dds = dds;
+  if (told != nullptr) impl_->own_static = told->own;
   for (int k = 0; k < kTopicCount; ++k) impl_->types[k].reset(make_type(static_cast<Topic>(k)));
 
   fdds::DomainParticipantQos qos = default_participant_qos(profile_file);
-  apply_participant_qos(qos, dds, who, hubs);
+  apply_participant_qos(qos, dds, who, hubs, told);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   // No status of the mask: the directory hears of participants only (on_participant_discovery
   // is not a status), and every entity's statuses stay with its own listener or none.
@@ -302,6 +318,7 @@ DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& top
   fdds::Publisher* publisher = impl_->publisher(partition);
   fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   apply_writer_qos(qos, kind, impl_->dds);
+  impl_->number(qos.endpoint(), true, kind, topic, partition);
   auto matched = std::make_unique<MatchedReaderSet>();
   fdds::DataWriter* writer = publisher->create_datawriter(
       impl_->topic(kind, topic), qos, matched.get(), fdds::StatusMask::publication_matched());
@@ -356,6 +373,7 @@ DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& top
   fdds::Subscriber* subscriber = impl_->subscriber(partition);
   fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
   apply_reader_qos(qos, kind, impl_->dds);
+  impl_->number(qos.endpoint(), false, kind, topic, partition);
   auto listener = std::make_unique<ReaderListener>(kind, take_function(kind), std::move(on_sample));
   // Listening to data_available only; every other status goes to the (absent) parent listeners.
   fdds::DataReader* reader = subscriber->create_datareader(

@@ -30,15 +30,19 @@ class DdsSession {
   // Starts from the default participant profile of FASTRTPS_DEFAULT_PROFILES_FILE and
   // `profile_file` (profiles.h; Fast DDS's defaults without one), then applies `dds`, `who` and
   // `hubs` on top (qos.h apply_participant_qos; hubs nullptr: the profile's discovery or the
-  // server's). Throws std::runtime_error naming what failed (a bad profile names its file).
+  // server's) and `told` (static endpoint discovery: every endpoint then takes the id
+  // `told.own` gives it, and must be one of them; nullptr: Fast DDS's simple endpoint
+  // discovery). Throws std::runtime_error naming what failed (a bad profile names its file).
   DdsSession(const DdsConfig& dds, const std::string& profile_file, const ParticipantIdentity& who,
-             const HubPeers* hubs = nullptr);
+             const HubPeers* hubs = nullptr, const StaticPeers* told = nullptr);
   ~DdsSession();
   DdsSession(const DdsSession&) = delete;
   DdsSession& operator=(const DdsSession&) = delete;
 
   // `kind` gives the sample type and the QoS; `topic` the DDS topic name; `partition` the DDS
-  // partition of the endpoint's publisher/subscriber ("": the default partition).
+  // partition of the endpoint's publisher/subscriber ("": the default partition). Under static
+  // endpoint discovery `topic` must be topic_name(kind) (std::logic_error otherwise, or when
+  // `told.own` has no such endpoint).
   EndpointId add_writer(Topic kind, const std::string& topic, const std::string& partition = "");
   EndpointId add_reader(Topic kind, const std::string& topic, SampleHandler on_sample,
                         const std::string& partition = "");

@@ -17,7 +17,9 @@
 #include "common/transport/dds/delayed_writer.h"
 #include "common/transport/dds/dispatcher.h"
 #include "common/transport/dds/outlets.h"
+#include "common/transport/dds/static_discovery.h"
 #include "common/transport/discovery_patience.h"
+#include "common/transport/static_endpoints.h"
 
 namespace skyweave {
 
@@ -70,6 +72,7 @@ void validate(const DdsOptions& o) {
                    [&](const Participant& p) { return p.name == o.self; })) {
     throw std::invalid_argument("dds: '" + o.self + "' is not a participant of the topology");
   }
+  dds::check_endpoint_discovery(o.dds);
   if (!(o.stall_s > 0) || !(o.discovery_timeout_s > 0)) {
     throw std::invalid_argument("dds: stall_s and discovery_timeout_s must be > 0");
   }
@@ -143,6 +146,13 @@ std::optional<dds::HubPeers> hub_peers(const std::vector<Participant>& topology,
                        discovery_peers(topology, o.self)};
 }
 
+// dds.endpoint_discovery static: this process's endpoints and its peers' from the run's topology
+// (the same in every process of the run).
+std::optional<StaticPeers> told_of(const std::vector<Participant>& topology, const DdsOptions& o) {
+  if (o.dds.endpoint_discovery != "static") return std::nullopt;
+  return static_peers(topology, o.self);
+}
+
 // A rejoining process's participant id: the first free one beyond the topology's (the ids a
 // recorder takes too; the port check keeps them apart).
 int rejoin_participant_id(const std::vector<Participant>& topology, const DdsOptions& o) {
@@ -176,9 +186,10 @@ class Runner {
         dispatcher_(role_, port_, stats_),  // port_ is used only once the role runs
         rejoin_id_(rejoin_participant_id(topology_, options)),
         hubs_(hub_peers(topology_, options, rejoin_id_)),
+        told_(told_of(topology_, options)),
         session_(options.dds, options.profile_file,
                  {options.run_id, options.self, rejoin_id_, options.rejoin},
-                 hubs_ ? &*hubs_ : nullptr),
+                 hubs_ ? &*hubs_ : nullptr, told_ ? &*told_ : nullptr),
         binding_(options.run_id, names_of(topology_), options.self, session_.own_key()),
         outlets_(session_, topology_, options_.self),
         delayed_([this](const Message& m) { outlets_.write(m); }),
@@ -455,6 +466,7 @@ class Runner {
   std::array<int, kTopicCount> readers_{};
   int rejoin_id_;                      // -1: the participant id Fast DDS or the hubs pick
   std::optional<dds::HubPeers> hubs_;  // dds.discovery hubs
+  std::optional<StaticPeers> told_;    // dds.endpoint_discovery static
   DdsSession session_;
   WriterBinding binding_;  // who may write what; foreign samples stop here
   Outlets outlets_;

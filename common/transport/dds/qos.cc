@@ -20,6 +20,7 @@
 
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
+#include "common/transport/dds/static_discovery.h"
 #include "common/transport/topology.h"
 #include "common/transport/writer_binding.h"
 
@@ -186,13 +187,29 @@ std::uint32_t udp_receive_buffer_bytes(const DdsConfig& dds) {
       std::min<std::uint64_t>(most, std::numeric_limits<std::int32_t>::max()));
 }
 
-void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
-                           const ParticipantIdentity& who, const HubPeers* hubs) {
+std::string participant_name(const std::string& profile_name, const std::string& run_id,
+                             const std::string& self) {
   // A profile that names nothing leaves Fast DDS's own default name.
+  return profile_name == fdds::PARTICIPANT_QOS_DEFAULT.name().to_string()
+             ? "skyweave " + run_id + " " + self
+             : profile_name + " " + self;
+}
+
+void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
+                           const ParticipantIdentity& who, const HubPeers* hubs,
+                           const StaticPeers* told) {
   const std::string profile_name = qos.name().to_string();
-  qos.name(profile_name == fdds::PARTICIPANT_QOS_DEFAULT.name().to_string()
-               ? "skyweave " + who.run_id + " " + who.self
-               : profile_name + " " + who.self);
+  qos.name(participant_name(profile_name, who.run_id, who.self));
+  if (told != nullptr) {
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.use_SIMPLE_EndpointDiscoveryProtocol = false;
+    discovery.use_STATIC_EndpointDiscoveryProtocol = true;
+    // Every peer takes its name from the same profile (the run's processes share one).
+    const std::string xml = static_discovery_xml(*told, dds, [&](const std::string& peer) {
+      return participant_name(profile_name, who.run_id, peer);
+    });
+    discovery.static_edp_xml_config(("data://" + xml).c_str());
+  }
   const std::string user_data = claim_user_data(who.run_id, who.self, who.rejoin);
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
   // Every process's participant starts from the same unicast ports and moves on to the next free

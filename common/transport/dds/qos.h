@@ -28,6 +28,7 @@
 #include "common/io/config.h"
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/message.h"
+#include "common/transport/static_endpoints.h"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipantQos;
@@ -53,14 +54,21 @@ struct ParticipantIdentity {
   bool rejoin = false;
 };
 
+// The name of `self`'s participant (ParticipantIdentity): `profile_name` is the default
+// participant profile's, Fast DDS's own default name when the profile names none.
+std::string participant_name(const std::string& profile_name, const std::string& run_id,
+                             const std::string& self);
+
 // The run's settings on top of `qos`, the default participant profile (profiles.h): identity
 // (name, user data), `dds.transport` unless `default` (which keeps the profile's transports),
 // hub discovery when `hubs` is given (nullptr: the profile's discovery, Fast DDS's simple one
-// unless it says otherwise), and `dds.discovery_server`. The domain is create_participant's.
-// Throws std::runtime_error on a bad transport or server address, or when hubs or a server would
-// need UDP and the transports have none.
+// unless it says otherwise), `dds.discovery_server`, and static endpoint discovery of `told`'s
+// peers when `told` is given (static_discovery.h; nullptr: Fast DDS's simple endpoint
+// discovery). The domain is create_participant's. Throws std::runtime_error on a bad transport
+// or server address, or when hubs or a server would need UDP and the transports have none.
 void apply_participant_qos(eprosima::fastdds::dds::DomainParticipantQos& qos, const DdsConfig& dds,
-                           const ParticipantIdentity& who, const HubPeers* hubs = nullptr);
+                           const ParticipantIdentity& who, const HubPeers* hubs = nullptr,
+                           const StaticPeers* told = nullptr);
 
 // dds.udp_receive_buffer_kb in bytes; 0 (auto) is the kernel's net.core.rmem_max, the most it
 // grants a socket that asks without privileges (it gives no more, silently, to one that asks for
