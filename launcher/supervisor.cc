@@ -251,6 +251,15 @@ bool Supervisor::all_exited_ok() const {
   return true;
 }
 
+bool Supervisor::all_exited() const {
+  for (const auto& child : children_) {
+    if (child.state != State::kDone && child.state != State::kFailed &&
+        child.state != State::kStopped)
+      return false;
+  }
+  return true;
+}
+
 void Supervisor::stop_all(std::chrono::milliseconds grace) {
   stopping_ = true;  // a child that ends now is not started again
   for (auto& child : children_) {

@@ -56,6 +56,9 @@ class Supervisor {
 
   // True when every child has exited by itself with status 0.
   bool all_exited_ok() const;
+  // True when no child runs or waits for its restart any more: each exited, well or not, or was
+  // stopped.
+  bool all_exited() const;
 
   // Every failure seen so far, in the order poll() or stop_all() saw them.
   const std::vector<std::string>& failures() const { return failures_; }

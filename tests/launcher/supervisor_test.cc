@@ -153,6 +153,28 @@ TEST(Supervisor, PollNamesTheChildAndHowItFailed) {
   EXPECT_EQ(supervisor.failures().size(), 2u);  // being stopped is not a failure
 }
 
+TEST(Supervisor, AChildThatFailedHasExitedToo) {
+  Supervisor supervisor({{"env", {"/bin/sh", "-c", "exit 0"}, {}, ""},
+                         {"bs", {"/bin/sh", "-c", "exit 3"}, {}, ""},
+                         {"uav 1", {"/bin/sh", "-c", "sleep 0.5"}, {}, ""}});
+  supervisor.start();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        supervisor.poll();
+        return supervisor.failures().size() == 1;
+      },
+      2s));
+  EXPECT_FALSE(supervisor.all_exited());  // the sleeper still runs
+  ASSERT_TRUE(wait_until(
+      [&] {
+        supervisor.poll();
+        return supervisor.all_exited();
+      },
+      5s));
+  EXPECT_FALSE(supervisor.all_exited_ok());  // bs failed
+  EXPECT_EQ(supervisor.failures(), std::vector<std::string>{"bs exited with status 3"});
+}
+
 TEST(Supervisor, StopAllLeavesNoChildAliveEvenOneIgnoringSigterm) {
   Supervisor supervisor({{"uav 1", {"sleep", "30"}, {}, ""},
                          {"uav 2", {"/bin/sh", "-c", "trap '' TERM; sleep 30"}, {}, ""}});
