@@ -326,6 +326,39 @@ TEST(DelayQueue, EqualDueTimesKeepPublishOrder) {
   EXPECT_TRUE(q.empty());
 }
 
+// A writer and a reader of two sessions match: each session says so, the writer's on the writer's
+// side, the reader's on the reader's, as they happen.
+TEST(DdsSession, SaysWhenItsEndpointsMatch) {
+  DdsConfig config;
+  config.domain = 100 + getpid() % 100;
+  std::mutex mutex;
+  std::condition_variable changed;
+  int writer_side = 0, reader_side = 0;
+  dds::DdsSession env(config, "", {"match-test", "env"});
+  dds::DdsSession uav(config, "", {"match-test", "uav 1"});
+  env.on_match_change([&] {
+    std::lock_guard lock(mutex);
+    ++writer_side;
+    changed.notify_all();
+  });
+  uav.on_match_change([&] {
+    std::lock_guard lock(mutex);
+    ++reader_side;
+    changed.notify_all();
+  });
+  const int out = env.add_writer(Topic::kSlot, "match-test/slot");
+  const int in = uav.add_reader(Topic::kSlot, "match-test/slot", [](Message&&) {});
+  std::unique_lock lock(mutex);
+  ASSERT_TRUE(changed.wait_for(lock, std::chrono::seconds(10),
+                               [&] { return writer_side >= 1 && reader_side >= 1; }))
+      << writer_side << " " << reader_side;
+  lock.unlock();  // a listener may be calling in, waiting for it
+  EXPECT_EQ(env.matched_readers(out), 1);
+  EXPECT_EQ(uav.matched_writers(in), 1);
+  env.on_match_change({});  // no calls into this test's state once it is gone
+  uav.on_match_change({});
+}
+
 // Policy weights are the largest samples (some 400 KB); 1 MB must fragment and reassemble.
 TEST(DdsSession, LargePolicyArrivesOverUdp) {
   const dds::ScopedIntraprocessOff off;

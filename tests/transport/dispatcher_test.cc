@@ -118,6 +118,28 @@ TEST(Dispatcher, BeforeGoingLiveEverySampleIsQueued) {
   EXPECT_EQ(std::get<msg::SlotStart>(*m).slot(), 7U);
 }
 
+// The start-up wait wakes on what a listener thread reports (an endpoint matched), not only on a
+// sample or at its deadline.
+TEST(Dispatcher, AWakeEndsTheStartUpWaitWithoutASample) {
+  RecordingRole role(1);
+  NullPort port;
+  TransportStats stats;
+  Dispatcher d(role, port, stats);
+  auto waiting = std::async(std::launch::async, [&] {
+    return d.pop_until(SteadyClock::now() + std::chrono::seconds(30));
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  d.wake();
+  ASSERT_EQ(waiting.wait_for(std::chrono::seconds(10)), std::future_status::ready);
+  EXPECT_FALSE(waiting.get().has_value());
+  // The wake is used up: the next wait runs to its deadline, or to a sample.
+  EXPECT_FALSE(d.pop_until(SteadyClock::now() + std::chrono::milliseconds(1)).has_value());
+  d.deliver(slot(1, 4));
+  const std::optional<Message> m = d.pop_until(SteadyClock::now() + std::chrono::seconds(30));
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(std::get<msg::SlotStart>(*m).slot(), 4U);
+}
+
 TEST(Dispatcher, WhatTheRoleThrowsOnAListenerThreadIsRethrownOnItsOwn) {
   RecordingRole role(10);
   NullPort port;

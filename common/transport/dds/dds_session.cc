@@ -42,17 +42,39 @@ namespace {
 // Bounded: a run of any length keeps at most this many latencies per reader.
 constexpr std::size_t kLatencySample = 4096;
 
+// What DdsSession::on_match_change was given, called from the listener threads.
+class MatchNotifier {
+ public:
+  void set(std::function<void()> notify) {
+    std::lock_guard lock(mutex_);
+    notify_ = std::move(notify);
+  }
+  void operator()() const {
+    std::lock_guard lock(mutex_);
+    if (notify_) notify_();
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::function<void()> notify_;
+};
+
 class ReaderListener : public fdds::DataReaderListener {
  public:
-  ReaderListener(Topic kind, TakeFn take, DdsSession::SampleFromHandler handler)
+  ReaderListener(Topic kind, TakeFn take, DdsSession::SampleFromHandler handler,
+                 const MatchNotifier& matched)
       : take_(take),
         handler_(std::move(handler)),
+        matched_(matched),
         latencies_(kLatencySample, static_cast<std::uint64_t>(kind)),
         on_sample_([this](Message&& m, std::int64_t source_ns, const ParticipantKey& writer) {
           record(source_ns);
           handler_(std::move(m), writer);
         }) {}
   void on_data_available(fdds::DataReader* reader) override { take_(reader, on_sample_); }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus&) override {
+    matched_();
+  }
 
   std::vector<double> latencies_us() const {
     std::lock_guard lock(mutex_);
@@ -70,6 +92,7 @@ class ReaderListener : public fdds::DataReaderListener {
 
   TakeFn take_;
   DdsSession::SampleFromHandler handler_;
+  const MatchNotifier& matched_;
   mutable std::mutex mutex_;
   Reservoir latencies_;
   SampleFn on_sample_;
@@ -152,15 +175,20 @@ class ParticipantDirectory : public fdds::DomainParticipantListener {
 // with the reader's handle.
 class MatchedReaderSet : public fdds::DataWriterListener {
  public:
+  explicit MatchedReaderSet(const MatchNotifier& matched) : matched_(matched) {}
+
   void on_publication_matched(fdds::DataWriter*,
                               const fdds::PublicationMatchedStatus& status) override {
     const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
-    std::lock_guard lock(mutex_);
-    if (status.current_count_change > 0) {
-      guids_.insert(guid);
-    } else if (status.current_count_change < 0) {
-      guids_.erase(guid);
+    {
+      std::lock_guard lock(mutex_);
+      if (status.current_count_change > 0) {
+        guids_.insert(guid);
+      } else if (status.current_count_change < 0) {
+        guids_.erase(guid);
+      }
     }
+    matched_();
   }
 
   std::vector<eprosima::fastrtps::rtps::GUID_t> guids() const {
@@ -169,6 +197,7 @@ class MatchedReaderSet : public fdds::DataWriterListener {
   }
 
  private:
+  const MatchNotifier& matched_;
   mutable std::mutex mutex_;
   std::set<eprosima::fastrtps::rtps::GUID_t> guids_;
 };
@@ -191,6 +220,7 @@ struct Reader {
 struct DdsSession::Impl {
   DdsConfig dds;
   ParticipantDirectory directory;  // outlives the participant, which calls it
+  MatchNotifier matched;           // outlives the endpoints' listeners, which call it
   fdds::DomainParticipant* participant = nullptr;
   // One publisher and one subscriber per partition, "" (the default partition) made first.
   std::map<std::string, fdds::Publisher*> publishers;
@@ -319,7 +349,7 @@ DdsSession::EndpointId DdsSession::add_writer(Topic kind, const std::string& top
   fdds::DataWriterQos qos = publisher->get_default_datawriter_qos();
   apply_writer_qos(qos, kind, impl_->dds);
   impl_->number(qos.endpoint(), true, kind, topic, partition);
-  auto matched = std::make_unique<MatchedReaderSet>();
+  auto matched = std::make_unique<MatchedReaderSet>(impl_->matched);
   fdds::DataWriter* writer = publisher->create_datawriter(
       impl_->topic(kind, topic), qos, matched.get(), fdds::StatusMask::publication_matched());
   if (writer == nullptr) {
@@ -374,10 +404,13 @@ DdsSession::EndpointId DdsSession::add_reader(Topic kind, const std::string& top
   fdds::DataReaderQos qos = subscriber->get_default_datareader_qos();
   apply_reader_qos(qos, kind, impl_->dds);
   impl_->number(qos.endpoint(), false, kind, topic, partition);
-  auto listener = std::make_unique<ReaderListener>(kind, take_function(kind), std::move(on_sample));
-  // Listening to data_available only; every other status goes to the (absent) parent listeners.
+  auto listener = std::make_unique<ReaderListener>(kind, take_function(kind), std::move(on_sample),
+                                                   impl_->matched);
+  // Listening to data_available and subscription_matched only; every other status goes to the
+  // (absent) parent listeners.
   fdds::DataReader* reader = subscriber->create_datareader(
-      impl_->topic(kind, topic), qos, listener.get(), fdds::StatusMask::data_available());
+      impl_->topic(kind, topic), qos, listener.get(),
+      fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());
   if (reader == nullptr) throw std::runtime_error("dds: cannot create a reader on " + topic);
   impl_->readers.push_back({reader, kind, std::move(listener)});
   return static_cast<EndpointId>(impl_->readers.size() - 1);
@@ -410,6 +443,10 @@ void DdsSession::write(EndpointId writer, const Message& m) {
     throw std::runtime_error("dds: write on " + w.topic + " failed (return code " +
                              std::to_string(code()) + ")");
   }
+}
+
+void DdsSession::on_match_change(std::function<void()> notify) {
+  impl_->matched.set(std::move(notify));
 }
 
 int DdsSession::matched_readers(EndpointId writer) const {

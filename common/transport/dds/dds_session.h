@@ -59,6 +59,11 @@ class DdsSession {
   // Thread-safe. Throws std::runtime_error if Fast DDS refuses the sample.
   void write(EndpointId writer, const Message& m);
 
+  // Called on a Fast DDS listener thread whenever a writer or reader of this session matched or
+  // lost a peer (so that a wait for discovery needs no polling); replaces the previous one.
+  // Thread-safe; may be set before or after the endpoints are added.
+  void on_match_change(std::function<void()> notify);
+
   int matched_readers(EndpointId writer) const;
   // The readers `writer` matched, by whose they are: `run` those of participants whose user data
   // says they belong to `run_id` (this process's own readers included), `extra` those of any

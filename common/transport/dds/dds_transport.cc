@@ -30,6 +30,12 @@ using dds::Dispatcher;
 using dds::Outlets;
 constexpr auto kFlushTimeout = std::chrono::seconds(5);
 constexpr auto kMatchPoll = std::chrono::milliseconds(10);
+// While waiting for everyone to be ready a process wakes on each sample and each endpoint that
+// matched (DdsSession::on_match_change), and besides only this often, for the watchdog and the
+// discovery timeout: with hundreds of processes waiting, polling every 10 ms cost a quarter of
+// the start-up's CPU (N = 256 on 2 cores: 53.7 s of CPU in a 27 s start-up, 40.4 s polling every
+// 100 ms). Acknowledgments have no listener: with extra readers the wait still polls at 10 ms.
+constexpr auto kReadyCheck = std::chrono::milliseconds(200);
 constexpr auto kWatchdogPeriod = std::chrono::milliseconds(100);
 
 std::string seconds_text(double s) {
@@ -195,6 +201,7 @@ class Runner {
         delayed_([this](const Message& m) { outlets_.write(m); }),
         port_(session_, outlets_, delayed_, stats_, options_.self, binding_) {
     readers_.fill(-1);
+    session_.on_match_change([this] { dispatcher_.wake(); });
     for (int k = 0; k < kTopicCount; ++k) {
       const auto t = static_cast<Topic>(k);
       if (me().subscribes & topic_bit(t)) {
@@ -221,6 +228,7 @@ class Runner {
     gate_shut_.store(true);
     while (delivering_.load() > 0) std::this_thread::sleep_for(std::chrono::microseconds(100));
     role_.set_wake({});
+    session_.on_match_change({});
     dispatcher_.close();
     const auto foreign = binding_.foreign();
     for (int k = 0; k < kTopicCount; ++k) stats_.topics[k].foreign_samples = foreign[k];
@@ -369,7 +377,8 @@ class Runner {
         self_ready = true;
       }
       check_watchdog();
-      if (auto m = dispatcher_.pop_until(SteadyClock::now() + kMatchPoll)) {
+      const auto check = options_.dds.extra_readers > 0 ? kMatchPoll : kReadyCheck;
+      if (auto m = dispatcher_.pop_until(SteadyClock::now() + check)) {
         stats_[topic_of(*m)].samples_taken += 1;
         if (const auto* ready = std::get_if<msg::Ready>(&*m)) {
           // Another run's Ready (same domain by mistake) must not start this one.

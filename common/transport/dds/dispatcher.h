@@ -29,7 +29,8 @@ class Dispatcher {
   // is queued (start-up reads them through pop_until).
   void deliver(Message m);
 
-  // Role's thread, start-up only: the next queued sample, handled by the caller.
+  // Role's thread, start-up only: the next queued sample, handled by the caller; nullopt at
+  // `until` or on a wake().
   std::optional<Message> pop_until(SteadyClock::time_point until) {
     return inbox_.pop_until(until);
   }

@@ -14,9 +14,9 @@ void Inbox::push(Message m) {
 
 std::optional<Message> Inbox::pop_until(SteadyClock::time_point until) {
   std::unique_lock lock(mutex_);
-  if (!arrived_.wait_until(lock, until, [this] { return !messages_.empty(); })) {
-    return std::nullopt;
-  }
+  arrived_.wait_until(lock, until, [this] { return !messages_.empty() || woken_; });
+  woken_ = false;
+  if (messages_.empty()) return std::nullopt;
   return take_front();
 }
 

@@ -17,7 +17,7 @@ using SteadyClock = std::chrono::steady_clock;
 class Inbox {
  public:
   void push(Message m);
-  // The oldest message, waiting for one until `until` (nullopt on timeout).
+  // The oldest message, waiting for one until `until` or a wake() (nullopt then).
   std::optional<Message> pop_until(SteadyClock::time_point until);
   // The oldest message if one is queued, without waiting.
   std::optional<Message> try_pop();
