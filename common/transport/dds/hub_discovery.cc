@@ -91,7 +91,7 @@ void apply_hub_discovery(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
   // A participant announces itself 5 times 100 ms apart when it starts (Fast DDS's default), then
   // every 3 s. Processes of a swarm start over a second or more (the launcher's participant after
   // it started every child), and one whose peer had not heard it then waited for the next periodic
-  // announcement: N = 32 started in 4.3 s in 5 of 7 runs (2-core VM). Announcing 20 times over
+  // announcement: N = 32 started in 4.3 s in 5 of 6 runs (2-core VM). Announcing 20 times over
   // 2 s it started in 1.4 s in 8 of 8; each process announces only to its peers, so the extra
   // announcements are a few hundred datagrams at the hubs.
   builtin.discovery_config.initial_announcements.count = 20;
