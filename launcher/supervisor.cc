@@ -208,7 +208,7 @@ void Supervisor::record_exit(Child& child, int wait_status, bool stopping) {
   }
   std::optional<std::string> verdict =
       child.spec.name + (WIFSIGNALED(wait_status) ? " was " : " ") + cause;
-  if (on_failure_ && !stopping_) {
+  if (on_failure_ && !stopping_ && restarting_) {
     verdict = on_failure_(child.spec, cause);
     if (!verdict) {
       if (restart_delay_.count() > 0) {

@@ -54,6 +54,11 @@ class Supervisor {
   // later calls. Exit status 0 counts as done. A restart that cannot exec is a failure too.
   std::optional<std::string> poll();
 
+  // From now on a child that fails is reported as a failure (poll, failures), without asking
+  // the FailureHandler: the launcher calls it once the run's results are all in, when a restart
+  // could only rejoin a run that is over.
+  void stop_restarting() { restarting_ = false; }
+
   // True when every child has exited by itself with status 0.
   bool all_exited_ok() const;
   // True when no child runs or waits for its restart any more: each exited, well or not, or was
@@ -91,6 +96,7 @@ class Supervisor {
   FailureHandler on_failure_;
   std::chrono::milliseconds restart_delay_;
   bool stopping_ = false;
+  bool restarting_ = true;  // the FailureHandler is asked (stop_restarting)
 };
 
 // Turns SIGINT and SIGTERM into a flag the launcher's loop polls, so that Ctrl-C leads to an

@@ -196,21 +196,12 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   if (picked.lock) picked.lock->share_with_children();
   InterruptFlag interrupt;
   Restarts restarts(journal_of, options.restart_limit);
-  // Once every role has sent its final metrics (which it sends last) the run's results are all
-  // in: a process that dies after that, in its teardown, is not started again, and the run keeps
-  // them (a Fast DDS 2.9 assertion on a peer's lease while 128 UAV participants left at once
-  // killed an env that had finished).
-  bool roles_finished = false;
   Supervisor supervisor(
       std::move(children),
       options.restart_on_failure
-          ? Supervisor::FailureHandler(
-                [&](const ChildSpec& c, const std::string& why) -> std::optional<std::string> {
-                  // As the Supervisor words a failure it reports.
-                  if (roles_finished)
-                    return c.name + (why.starts_with("killed") ? " was " : " ") + why;
-                  return restarts.on_failure(c, why);
-                })
+          ? Supervisor::FailureHandler([&](const ChildSpec& c, const std::string& why) {
+              return restarts.on_failure(c, why);
+            })
           : Supervisor::FailureHandler(),
       std::chrono::milliseconds(std::llround(options.restart_delay_s * 1000.0)));
   std::string failure;
@@ -227,8 +218,11 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
       return supervisor.poll();
     };
     run_role_over_dds(collector, dds, &launcher_stats);
-    // Every role sent its final metrics: the children exit on their own.
-    roles_finished = true;
+    // Every role sent its final metrics (which it sends last): the run's results are all in and
+    // the children exit on their own. One that dies now, in its teardown, is not started again
+    // and the run keeps its results (a Fast DDS 2.9 assertion on a peer's lease, while 128 UAV
+    // participants left at once, killed an env that had finished).
+    supervisor.stop_restarting();
     const std::size_t failed_before = supervisor.failures().size();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (!supervisor.all_exited() && std::chrono::steady_clock::now() < deadline) {

@@ -175,6 +175,25 @@ TEST(Supervisor, AChildThatFailedHasExitedToo) {
   EXPECT_EQ(supervisor.failures(), std::vector<std::string>{"bs exited with status 3"});
 }
 
+TEST(Supervisor, AfterStopRestartingAFailureIsReportedWithoutAskingTheHandler) {
+  int asked = 0;
+  Supervisor supervisor({{"env", {"/bin/sh", "-c", "sleep 0.3; exit 4"}, {}, ""}},
+                        [&](const ChildSpec&, const std::string&) {
+                          ++asked;
+                          return std::nullopt;  // would start it again
+                        });
+  supervisor.start();
+  supervisor.stop_restarting();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        supervisor.poll();
+        return supervisor.all_exited();
+      },
+      5s));
+  EXPECT_EQ(asked, 0);
+  EXPECT_EQ(supervisor.failures(), std::vector<std::string>{"env exited with status 4"});
+}
+
 TEST(Supervisor, StopAllLeavesNoChildAliveEvenOneIgnoringSigterm) {
   Supervisor supervisor({{"uav 1", {"sleep", "30"}, {}, ""},
                          {"uav 2", {"/bin/sh", "-c", "trap '' TERM; sleep 30"}, {}, ""}});

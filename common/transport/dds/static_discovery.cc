@@ -3,9 +3,11 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "common/transport/dds/qos.h"
 #include "common/transport/dds/type_table.h"
@@ -56,31 +58,46 @@ const char* durability_name(fdds::DurabilityQosPolicyKind kind) {
   return "VOLATILE_DURABILITY_QOS";
 }
 
-// The endpoint as its own process creates it: the QoS from qos.h, the type from type_table.h.
-void describe(std::ostringstream& xml, const NumberedEndpoint& e, const DdsConfig& dds) {
-  const std::unique_ptr<fdds::TopicDataType> type(make_type(e.topic));
-  fdds::ReliabilityQosPolicyKind reliability{};
-  fdds::DurabilityQosPolicyKind durability{};
-  if (e.writer) {
+// What every endpoint of one topic and direction shares, as its own process creates it: the
+// type from type_table.h, the QoS from qos.h.
+struct EndpointKind {
+  std::string type;
+  bool keyed = false;
+  const char* reliability = nullptr;
+  const char* durability = nullptr;
+};
+
+template <class Qos>
+void take_qos(const Qos& qos, EndpointKind& kind) {
+  kind.reliability = reliability_name(qos.reliability().kind);
+  kind.durability = durability_name(qos.durability().kind);
+}
+
+EndpointKind kind_of(Topic topic, bool writer, const DdsConfig& dds) {
+  const std::unique_ptr<fdds::TopicDataType> type(make_type(topic));
+  EndpointKind kind{type->getName(), type->m_isGetKeyDefined};
+  if (writer) {
     fdds::DataWriterQos qos;
-    apply_writer_qos(qos, e.topic, dds);
-    reliability = qos.reliability().kind;
-    durability = qos.durability().kind;
+    apply_writer_qos(qos, topic, dds);
+    take_qos(qos, kind);
   } else {
     fdds::DataReaderQos qos;
-    apply_reader_qos(qos, e.topic, dds);
-    reliability = qos.reliability().kind;
-    durability = qos.durability().kind;
+    apply_reader_qos(qos, topic, dds);
+    take_qos(qos, kind);
   }
+  return kind;
+}
+
+void describe(std::ostringstream& xml, const NumberedEndpoint& e, const EndpointKind& kind) {
   const char* tag = e.writer ? "writer" : "reader";
   // entityID is the plain number: Fast DDS adds the kind (keyed or not, writer or reader).
   xml << '<' << tag << "><userId>" << e.id << "</userId><entityID>" << e.id << "</entityID>"
       << "<topicName>" << escaped(topic_name(e.topic)) << "</topicName><topicDataType>"
-      << escaped(type->getName()) << "</topicDataType><topicKind>"
-      << (type->m_isGetKeyDefined ? "WITH_KEY" : "NO_KEY") << "</topicKind>";
+      << escaped(kind.type) << "</topicDataType><topicKind>" << (kind.keyed ? "WITH_KEY" : "NO_KEY")
+      << "</topicKind>";
   if (!e.partition.empty()) xml << "<partitionQos>" << escaped(e.partition) << "</partitionQos>";
-  xml << "<reliabilityQos>" << reliability_name(reliability) << "</reliabilityQos><durabilityQos>"
-      << durability_name(durability) << "</durabilityQos></" << tag << '>';
+  xml << "<reliabilityQos>" << kind.reliability << "</reliabilityQos><durabilityQos>"
+      << kind.durability << "</durabilityQos></" << tag << '>';
 }
 
 }  // namespace
@@ -88,11 +105,19 @@ void describe(std::ostringstream& xml, const NumberedEndpoint& e, const DdsConfi
 std::string static_discovery_xml(
     const StaticPeers& told, const DdsConfig& dds,
     const std::function<std::string(const std::string&)>& participant_name) {
+  // One type support and QoS per topic and direction, not per endpoint: at N = 256 the env
+  // describes some 2,000 endpoints of 9 kinds.
+  std::map<std::pair<Topic, bool>, EndpointKind> kinds;
   std::ostringstream xml;
   xml << "<staticdiscovery>";
   for (const ParticipantEndpoints& peer : told.peers) {
     xml << "<participant><name>" << escaped(participant_name(peer.name)) << "</name>";
-    for (const NumberedEndpoint& e : peer.endpoints) describe(xml, e, dds);
+    for (const NumberedEndpoint& e : peer.endpoints) {
+      auto it = kinds.find({e.topic, e.writer});
+      if (it == kinds.end())
+        it = kinds.emplace(std::pair{e.topic, e.writer}, kind_of(e.topic, e.writer, dds)).first;
+      describe(xml, e, it->second);
+    }
     xml << "</participant>";
   }
   xml << "</staticdiscovery>";
