@@ -214,6 +214,7 @@ void Supervisor::record_exit(Child& child, int wait_status, bool stopping) {
       if (restart_delay_.count() > 0) {
         child.state = State::kRestarting;
         child.restart_at = std::chrono::steady_clock::now() + restart_delay_;
+        child.failure = child.spec.name + (WIFSIGNALED(wait_status) ? " was " : " ") + cause;
         return;
       }
       return restart(child);
@@ -221,6 +222,15 @@ void Supervisor::record_exit(Child& child, int wait_status, bool stopping) {
   }
   child.state = State::kFailed;
   failures_.push_back(std::move(*verdict));
+}
+
+void Supervisor::stop_restarting() {
+  restarting_ = false;
+  for (auto& child : children_) {
+    if (child.state != State::kRestarting) continue;
+    child.state = State::kFailed;
+    failures_.push_back(std::move(child.failure));
+  }
 }
 
 void Supervisor::restart(Child& child) {

@@ -55,9 +55,10 @@ class Supervisor {
   std::optional<std::string> poll();
 
   // From now on a child that fails is reported as a failure (poll, failures), without asking
-  // the FailureHandler: the launcher calls it once the run's results are all in, when a restart
+  // the FailureHandler, and one waiting out its restart delay is not started again but reported
+  // as the failure it was: the launcher calls it once the run's results are all in, when a restart
   // could only rejoin a run that is over.
-  void stop_restarting() { restarting_ = false; }
+  void stop_restarting();
 
   // True when every child has exited by itself with status 0.
   bool all_exited_ok() const;
@@ -83,6 +84,7 @@ class Supervisor {
     pid_t pid = 0;
     State state = State::kNotStarted;
     std::chrono::steady_clock::time_point restart_at{};
+    std::string failure{};  // kRestarting: what poll() would have reported without the restart
   };
 
   void spawn(Child& child);

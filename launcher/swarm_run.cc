@@ -222,8 +222,8 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
     // the children exit on their own. One that dies now, in its teardown, is not started again
     // and the run keeps its results (a Fast DDS 2.9 assertion on a peer's lease, while 128 UAV
     // participants left at once, killed an env that had finished).
-    supervisor.stop_restarting();
     const std::size_t failed_before = supervisor.failures().size();
+    supervisor.stop_restarting();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (!supervisor.all_exited() && std::chrono::steady_clock::now() < deadline) {
       supervisor.poll();

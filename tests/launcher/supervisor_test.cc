@@ -194,6 +194,34 @@ TEST(Supervisor, AfterStopRestartingAFailureIsReportedWithoutAskingTheHandler) {
   EXPECT_EQ(supervisor.failures(), std::vector<std::string>{"env exited with status 4"});
 }
 
+TEST(Supervisor, StopRestartingKeepsAChildWaitingOutItsDelayDown) {
+  int asked = 0;
+  Supervisor supervisor(
+      {{"uav 1", {"/bin/sh", "-c", "exit 4"}, {}, ""}},
+      [&](const ChildSpec&, const std::string&) {
+        ++asked;
+        return std::nullopt;  // start it again, after the delay
+      },
+      std::chrono::milliseconds(300));
+  supervisor.start();
+  ASSERT_TRUE(wait_until(
+      [&] {
+        supervisor.poll();
+        return asked == 1;
+      },
+      5s));
+  EXPECT_FALSE(supervisor.all_exited());  // waiting out its delay
+  const pid_t first = supervisor.pids().front();
+  supervisor.stop_restarting();
+  EXPECT_TRUE(supervisor.all_exited());
+  EXPECT_EQ(supervisor.failures(), std::vector<std::string>{"uav 1 exited with status 4"});
+  // Past the delay, polled, it is still the one process that ran.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(supervisor.poll(), std::optional<std::string>("uav 1 exited with status 4"));
+  EXPECT_EQ(supervisor.pids().front(), first);
+  EXPECT_EQ(asked, 1);
+}
+
 TEST(Supervisor, StopAllLeavesNoChildAliveEvenOneIgnoringSigterm) {
   Supervisor supervisor({{"uav 1", {"sleep", "30"}, {}, ""},
                          {"uav 2", {"/bin/sh", "-c", "trap '' TERM; sleep 30"}, {}, ""}});
