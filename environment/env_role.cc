@@ -45,19 +45,22 @@ void EnvRole::begin_slot(Port& out) {
   // The slot starts before its first sample leaves: its latency and realtime length include the
   // publishing.
   slot_start_ns_ = out.now();
-  const SlotId id = current();
-  msg::SlotStart start;
-  start.run_id() = run_id_;
-  start.episode(id.episode);
-  start.slot(id.slot);
-  start.clock(config_.clock.mode == ClockMode::kLockstep ? msg::ClockMode::LOCKSTEP
-                                                         : msg::ClockMode::REALTIME);
-  start.run_end(false);
-  // The observations first: they start the slot's critical path (uav -> bs -> env); the slot
-  // start, which goes to every process, matters only in realtime and at the run's end.
+  // The observations first: they start the slot's critical path (uav -> bs -> env).
   publish_observations(false, out);
-  start.sent_ns(static_cast<std::uint64_t>(out.now()));
-  out.publish(start);
+  // Under lockstep a slot start would tell no role anything it does not learn otherwise (a UAV
+  // from its observation, the BS from the slot's reports) and cost every process a wake-up a
+  // slot: only the run's end goes out (end_run). Under realtime the BS's deadline runs from it.
+  if (config_.clock.mode == ClockMode::kRealtime) {
+    const SlotId id = current();
+    msg::SlotStart start;
+    start.run_id() = run_id_;
+    start.episode(id.episode);
+    start.slot(id.slot);
+    start.clock(msg::ClockMode::REALTIME);
+    start.run_end(false);
+    start.sent_ns(static_cast<std::uint64_t>(out.now()));
+    out.publish(start);
+  }
   for (auto& a : actions_) a.reset();
   formation_.reset();
   checked_formation_.reset();

@@ -1,10 +1,10 @@
-// The environment role over the port (docs/model.md, docs/protocol.md): publishes each slot's start
-// and every UAV's observation, collects the UAVs' actions and the BS's formation for that slot,
-// steps the model and publishes the slot's rows on the metrics topic. lockstep: steps when every
-// action and the formation of the slot are in; realtime: steps at the slot deadline
-// (`clock.slot_ms`) with what arrived (a missing action = hover, which the UAV's next observation
-// reports as missed; a missing formation = the last one; a UAV silent for `clock.lost_ms` is lost,
-// lost_uavs.h).
+// The environment role over the port (docs/model.md, docs/protocol.md): publishes every UAV's
+// observation of each slot (and, in realtime, the slot's start), collects the UAVs' actions and the
+// BS's formation for that slot, steps the model and publishes the slot's rows on the metrics topic.
+// lockstep: steps when every action and the formation of the slot are in; realtime: steps at the
+// slot deadline (`clock.slot_ms`) with what arrived (a missing action = hover, which the UAV's next
+// observation reports as missed; a missing formation = the last one; a UAV silent for
+// `clock.lost_ms` is lost, lost_uavs.h).
 #pragma once
 
 #include <optional>

@@ -35,11 +35,13 @@ std::string last_line(const fs::path& log) {
 }  // namespace
 
 std::string share_to_json(const SlotFloorShare& s) {
-  const nlohmann::json j{
-      {"observations", s.observations}, {"observations_foreign", s.observations_foreign},
-      {"slot_starts", s.slot_starts},   {"statuses", s.statuses},
-      {"actions", s.actions},           {"formations", s.formations},
-      {"took_us", s.took_us},           {"timed_s", s.timed_s}};
+  const nlohmann::json j{{"observations", s.observations},
+                         {"observations_foreign", s.observations_foreign},
+                         {"statuses", s.statuses},
+                         {"actions", s.actions},
+                         {"formations", s.formations},
+                         {"took_us", s.took_us},
+                         {"timed_s", s.timed_s}};
   return j.dump();
 }
 
@@ -49,7 +51,6 @@ SlotFloorShare share_from_json(const std::string& text, const std::string& sourc
     SlotFloorShare s;
     s.observations = j.at("observations").get<long>();
     s.observations_foreign = j.at("observations_foreign").get<long>();
-    s.slot_starts = j.at("slot_starts").get<long>();
     s.statuses = j.at("statuses").get<long>();
     s.actions = j.at("actions").get<long>();
     s.formations = j.at("formations").get<long>();

@@ -25,6 +25,14 @@ Config two_uavs() {
                       "env.yaml");
 }
 
+Config realtime_lost() {
+  return parse_config(
+      "uavs:\n  count: 2\n  start: [[-500, -500], [100, 0]]\n  buffer_bits: 1e9\n"
+      "gus:\n  positions: [[130, 40]]\n  data_bits: 1e9\nepisode:\n  slots: 10\n"
+      "clock:\n  mode: realtime\n  slot_ms: 100\n  lost_ms: 300\n",
+      "env.yaml");
+}
+
 msg::UavAction action(SlotId id, int uav, double ax = 0.0, double ay = 0.0) {
   msg::UavAction a;
   a.run_id("r");
@@ -55,7 +63,7 @@ msg::FormationUpdate formation(SlotId id, int uavs) {
   return f;
 }
 
-// The UAVs and the BS in one role: at each slot start it sends what `on_slot` publishes (by
+// The UAVs and the BS in one role: as each slot begins it sends what `on_slot` publishes (by
 // default the formation and a hover action of every UAV) and it records what the env sends.
 class Driver final : public Role {
  public:
@@ -77,10 +85,15 @@ class Driver final : public Role {
         finished_ = true;
         return;
       }
-      slots.push_back({s->episode(), s->slot()});
-      on_slot(slots.back(), out);
+      slot_starts.push_back({s->episode(), s->slot()});
     } else if (const auto* o = std::get_if<msg::Observation>(&m)) {
       observations.push_back(*o);
+      // A slot begins with its observations, the env's first samples of it (a lockstep slot
+      // has no slot start): UAV 1's stands for them all.
+      if (o->uav() == 1 && !o->done()) {
+        slots.push_back({o->episode(), o->slot()});
+        on_slot(slots.back(), out);
+      }
     } else if (const auto* r = std::get_if<msg::Metrics>(&m)) {
       for (const msg::SlotRow& row : r->rows()) rows.push_back(row);
       for (const msg::Counter& c : r->counters()) counters[c.name().to_string()] = c.value();
@@ -88,7 +101,8 @@ class Driver final : public Role {
   }
   bool finished() const override { return finished_; }
 
-  std::vector<SlotId> slots;  // the slot starts, in order
+  std::vector<SlotId> slots;        // the slots begun (UAV 1's observations), in order
+  std::vector<SlotId> slot_starts;  // the SlotStart samples but the run's end, in order
   std::vector<msg::Observation> observations;
   std::vector<msg::SlotRow> rows;                 // slots.csv's rows
   std::map<std::string, std::uint64_t> counters;  // the env's FINAL counters
@@ -116,6 +130,20 @@ TEST(EnvRole, StepsEverySlotWhenEveryActionAndTheFormationAreIn) {
   EXPECT_EQ(driver.slots, expected);
   EXPECT_EQ(driver.observations.size(), 6u);
   ASSERT_EQ(driver.rows.size(), 6u);
+  EXPECT_TRUE(env.finished());
+  // Lockstep: no slot start but the run's end (which finished the driver).
+  EXPECT_TRUE(driver.slot_starts.empty());
+}
+
+TEST(EnvRole, RealtimeStartsEverySlotWithASlotStart) {
+  const Config c = realtime_lost();
+  EnvRole env(c, "r", 1);
+  Driver driver(2);
+  EXPECT_TRUE(run(env, driver).empty());
+  std::vector<SlotId> expected;
+  for (std::uint32_t t = 0; t < 10; ++t) expected.push_back({0, t});
+  EXPECT_EQ(driver.slots, expected);
+  EXPECT_EQ(driver.slot_starts, expected);
   EXPECT_TRUE(env.finished());
 }
 
@@ -234,13 +262,6 @@ TEST(EnvRole, RejectsStaleDuplicateAndInvalidActionsByReason) {
 // row. UAV 2 hovers at (100, 0) above a GU at (130, 40) with 1 Gbit (buffers of 1 Gbit), so that
 // answering it senses floor(1.5 s * 11.1499 Mbit/s) = 16724792 bit every slot (sense_test.cc);
 // UAV 1 is far away at (-500, -500), out of the GU's reach.
-Config realtime_lost() {
-  return parse_config(
-      "uavs:\n  count: 2\n  start: [[-500, -500], [100, 0]]\n  buffer_bits: 1e9\n"
-      "gus:\n  positions: [[130, 40]]\n  data_bits: 1e9\nepisode:\n  slots: 10\n"
-      "clock:\n  mode: realtime\n  slot_ms: 100\n  lost_ms: 300\n",
-      "env.yaml");
-}
 
 TEST(EnvRole, AUavSilentForLostMsIsLostUntilItsNextAction) {
   const Config c = realtime_lost();

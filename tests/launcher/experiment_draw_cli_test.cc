@@ -109,8 +109,8 @@ TEST(ExperimentDraw, EveryQuickExperimentDrawsItsTablesClaimsAndPictures) {
       EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << picture;
     }
   }
-  // Per stepped slot, every UAV writes one action and the env one slot start: the per-slot
-  // division of the swarm's topic counts, whatever N.
+  // Per stepped slot, every UAV writes one action and the env no slot start (lockstep): the
+  // per-slot division of the swarm's topic counts, whatever N.
   const RunTable topics = RunTable::read(out / "swarm_overhead" / "tables" / "overhead_topics.csv");
   int checked = 0;
   for (std::size_t i = 0; i < topics.rows(); ++i) {
@@ -119,9 +119,7 @@ TEST(ExperimentDraw, EveryQuickExperimentDrawsItsTablesClaimsAndPictures) {
       EXPECT_DOUBLE_EQ(topics.number(i, "messages_per_slot"), topics.number(i, "uavs"));
       ++checked;
     }
-    if (topic == "skyweave/slot") {
-      EXPECT_DOUBLE_EQ(topics.number(i, "messages_per_slot"), 1.0);
-    }
+    EXPECT_NE(topic, "skyweave/slot") << "a lockstep slot has no slot start";
   }
   EXPECT_GT(checked, 0);
   // The swarm measured its UAVs' decisions in wall time (sim's virtual clock cannot).

@@ -70,11 +70,9 @@ TEST(SlotFloorProcesses, SharesAddUpAndTheEnvsTimesGiveTheSlot) {
   env.timed_s = 0.5;
   SlotFloorShare bs;
   bs.statuses = 42;
-  bs.slot_starts = 14;
   SlotFloorShare uav;
   uav.observations = 14;
   uav.observations_foreign = 1;
-  uav.slot_starts = 14;
   const SlotFloorResult r = combine_slot_floor({bs, env, uav}, 4);
   EXPECT_EQ(r.slot_us_p50, 20.0);
   EXPECT_EQ(r.slot_us_p99, 40.0);
@@ -83,7 +81,6 @@ TEST(SlotFloorProcesses, SharesAddUpAndTheEnvsTimesGiveTheSlot) {
   EXPECT_EQ(r.actions, 42);
   EXPECT_EQ(r.formations, 14);
   EXPECT_EQ(r.statuses, 42);
-  EXPECT_EQ(r.slot_starts, 28);
   EXPECT_EQ(r.observations, 14);
   EXPECT_EQ(r.observations_foreign, 1);
   // No share with the times, or times of another number of slots.
@@ -95,7 +92,6 @@ TEST(SlotFloorProcesses, AShareSurvivesItsJsonAndABadOneIsNamed) {
   SlotFloorShare s;
   s.observations = 1;
   s.observations_foreign = 2;
-  s.slot_starts = 3;
   s.statuses = 4;
   s.actions = 5;
   s.formations = 6;
@@ -104,7 +100,6 @@ TEST(SlotFloorProcesses, AShareSurvivesItsJsonAndABadOneIsNamed) {
   const SlotFloorShare back = share_from_json(share_to_json(s), "f");
   EXPECT_EQ(back.observations, 1);
   EXPECT_EQ(back.observations_foreign, 2);
-  EXPECT_EQ(back.slot_starts, 3);
   EXPECT_EQ(back.statuses, 4);
   EXPECT_EQ(back.actions, 5);
   EXPECT_EQ(back.formations, 6);

@@ -72,12 +72,6 @@ std::set<UavSlotKey> slot_rows(const fs::path& run) {
   return rows;
 }
 
-std::set<SlotKey> slots_of(const std::set<UavSlotKey>& rows) {
-  std::set<SlotKey> slots;
-  for (const auto& [e, s, u] : rows) slots.insert({e, s});
-  return slots;
-}
-
 // Waits (at most 30 s) for the swarm's run.json; its DDS domain.
 // What a reader saw of a run: the slots it was told of, the (episode, slot, uav) keys of the
 // per-UAV topics by their short name (status, action, observation), the processes whose final
@@ -89,10 +83,13 @@ struct Seen {
   int run_ends = 0;
 };
 
-// Against slots.csv's rows: every slot once, one run end, every UAV's status and action in every
-// slot, the final metrics of every process.
+// Against slots.csv's rows of a lockstep run: every UAV's observation, status and action in every
+// slot (the env observes once more at an episode's end), no slot start but one run end (a lockstep
+// slot begins with its observations), the final metrics of every process.
 void expect_every_slot(Seen seen, const std::set<UavSlotKey>& rows) {
-  EXPECT_EQ(seen.slots, slots_of(rows));
+  EXPECT_TRUE(std::includes(seen.keyed["observation"].begin(), seen.keyed["observation"].end(),
+                            rows.begin(), rows.end()));
+  EXPECT_TRUE(seen.slots.empty());
   EXPECT_EQ(seen.run_ends, 1);
   EXPECT_EQ(seen.keyed["status"], rows);
   EXPECT_EQ(seen.keyed["action"], rows);
@@ -156,17 +153,15 @@ TEST(Recorder, RecordsEverySampleOfAHubSwarmFromItsFirstSlot) {
   const auto rows = slot_rows(dir / "swarm");
   ASSERT_EQ(rows.size(), 2u * 30u * kUavs);
   expect_every_slot(seen, rows);
-  // The env observes every UAV in every slot (and may once more at an episode's end).
-  EXPECT_TRUE(std::includes(seen.keyed["observation"].begin(), seen.keyed["observation"].end(),
-                            rows.begin(), rows.end()));
   // The metrics' slot rows are the rows of slots.csv.
   EXPECT_EQ(slot_metric_rows, static_cast<long>(rows.size()));
-  // As many samples as the run's writers counted, topic by topic (the env's counters are taken
-  // before it sends the run's end, the slot sample with run_end).
+  // As many samples as the run's writers counted, topic by topic. The env's counters are taken
+  // before it sends the run's end, the one slot sample of a lockstep run: none on skyweave/slot.
   const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
-  per_topic["skyweave/slot"] -= seen.run_ends;
-  for (const char* topic : {"skyweave/slot", "skyweave/observation", "skyweave/action",
-                            "skyweave/status", "skyweave/formation"}) {
+  EXPECT_EQ(per_topic["skyweave/slot"], 1);
+  EXPECT_FALSE(summary["topics"].contains("skyweave/slot")) << summary["topics"].dump();
+  for (const char* topic :
+       {"skyweave/observation", "skyweave/action", "skyweave/status", "skyweave/formation"}) {
     EXPECT_EQ(per_topic[topic], summary["topics"][topic]["messages"].get<long>()) << topic;
   }
 }

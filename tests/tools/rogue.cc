@@ -1,11 +1,11 @@
 // skyweave_rogue: a process that joins a running swarm's domain and publishes bad and forged
 // samples, for the rogue test (docs/protocol.md "Writers": a participant that is not the one
-// holding a role writes nothing the run uses). At the slot `--at-slot` of episode 0 it publishes,
-// for that slot: an action for a UAV id that does not exist, a NaN action for UAV 1, an action
-// with a wrong run id and one for a slot far in the future; then plausible forgeries, each as the
-// real writer would send it: UAV 1's action and status, the BS's formation, the env's
-// observation of UAV 1 for the next slot, and the env's metrics (slot rows, an episode row and
-// the final figures, whose arrival would end the run); then it leaves.
+// holding a role writes nothing the run uses). When the BS's formation of slot `--at-slot` of
+// episode 0 comes, it publishes, for that slot: an action for a UAV id that does not exist, a NaN
+// action for UAV 1, an action with a wrong run id and one for a slot far in the future; then
+// plausible forgeries, each as the real writer would send it: UAV 1's action and status, the BS's
+// formation, the env's observation of UAV 1 for the next slot, and the env's metrics (slot rows,
+// an episode row and the final figures, whose arrival would end the run); then it leaves.
 //
 // It writes what UAVs write from UAV 1's partition (topology.h kUavWrittenTopics), as UAV 1 would.
 //
@@ -32,29 +32,39 @@ class Rogue final : public Role {
   Rogue(std::string run_id, int uavs, std::uint32_t at_slot, bool impostor)
       : run_id_(std::move(run_id)), uavs_(uavs), at_slot_(at_slot), impostor_(impostor) {}
   std::string name() const override { return "rogue"; }
-  TopicSet subscriptions() const override { return topic_bit(Topic::kSlot); }
+  // The BS's formation tells it the slot (a lockstep slot has no slot start); the slot topic
+  // only the run's end.
+  TopicSet subscriptions() const override {
+    return topic_bit(Topic::kFormation) | topic_bit(Topic::kSlot);
+  }
   void start(Port&) override {}
   bool finished() const override { return done_; }
   void on_message(const Message& m, Port& out) override {
-    const auto* s = std::get_if<msg::SlotStart>(&m);
-    if (!s || done_) return;
-    if (s->run_end() || s->episode() > 0 || s->slot() > at_slot_) {
+    if (done_) return;
+    if (const auto* s = std::get_if<msg::SlotStart>(&m); s && s->run_end()) {
       done_ = true;  // too late: the test will see missing rejections
       return;
     }
-    if (s->slot() != at_slot_) return;
+    const auto* f = std::get_if<msg::FormationUpdate>(&m);
+    if (!f || f->run_id() != run_id_) return;  // its own forgery, or another run's
+    const std::uint32_t slot = f->slot();
+    if (f->episode() > 0 || slot > at_slot_) {
+      done_ = true;
+      return;
+    }
+    if (slot != at_slot_) return;
     if (impostor_) {
-      out.publish(action(1, s->slot(), 0.5, run_id_));
-      out.publish(status(s->slot()));
+      out.publish(action(1, slot, 0.5, run_id_));
+      out.publish(status(slot));
       done_ = true;
       return;
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    out.publish(action(static_cast<std::uint16_t>(uavs_ + 7), s->slot(), 0.1, run_id_));
-    out.publish(action(1, s->slot(), nan, run_id_));
-    out.publish(action(2, s->slot(), 0.1, run_id_ + "-other"));
-    out.publish(action(3, s->slot() + 50, 0.1, run_id_));
-    forge(s->slot(), out);
+    out.publish(action(static_cast<std::uint16_t>(uavs_ + 7), slot, 0.1, run_id_));
+    out.publish(action(1, slot, nan, run_id_));
+    out.publish(action(2, slot, 0.1, run_id_ + "-other"));
+    out.publish(action(3, slot + 50, 0.1, run_id_));
+    forge(slot, out);
     done_ = true;
   }
 
@@ -166,12 +176,14 @@ int main(int argc, char** argv) {
     const TopicSet forged = topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) |
                             topic_bit(Topic::kFormation) | topic_bit(Topic::kObservation) |
                             topic_bit(Topic::kMetrics);
-    options.topology = {{"env", topic_bit(Topic::kSlot) | ready,
-                         topic_bit(Topic::kAction) | topic_bit(Topic::kFormation) | ready},
-                        {"bs", ready, topic_bit(Topic::kStatus) | ready},
-                        {"uav 1", ready, topic_bit(Topic::kObservation) | ready, 1},
-                        {"launcher", ready, topic_bit(Topic::kMetrics) | ready},
-                        {"rogue", forged | ready, topic_bit(Topic::kSlot) | ready, 1}};
+    const TopicSet told = topic_bit(Topic::kFormation) | topic_bit(Topic::kSlot);
+    options.topology = {
+        {"env", topic_bit(Topic::kSlot) | ready,
+         topic_bit(Topic::kAction) | topic_bit(Topic::kFormation) | ready},
+        {"bs", topic_bit(Topic::kFormation) | ready, topic_bit(Topic::kStatus) | ready},
+        {"uav 1", ready, topic_bit(Topic::kObservation) | ready, 1},
+        {"launcher", ready, topic_bit(Topic::kMetrics) | ready},
+        {"rogue", forged | ready, told | ready, 1}};
     if (!as.empty()) {
       int own = 0;
       if (std::sscanf(as.c_str(), "uav %d", &own) != 1 || own < 1) {
@@ -179,10 +191,10 @@ int main(int argc, char** argv) {
       }
       options.topology = {
           {"env", topic_bit(Topic::kSlot) | ready, topic_bit(Topic::kAction) | ready},
-          {"bs", ready, topic_bit(Topic::kStatus) | ready},
+          {"bs", topic_bit(Topic::kFormation) | ready, topic_bit(Topic::kStatus) | ready},
           {"launcher", ready, ready},
-          {as, topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) | ready,
-           topic_bit(Topic::kSlot) | ready, partition_of > 0 ? partition_of : own}};
+          {as, topic_bit(Topic::kAction) | topic_bit(Topic::kStatus) | ready, told | ready,
+           partition_of > 0 ? partition_of : own}};
     }
     options.join_running = join;
     options.dds = config.dds;

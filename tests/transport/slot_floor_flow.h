@@ -1,6 +1,6 @@
 // What the floor's message flow must deliver, in closed form: each slot N observations (one per
-// UAV, none to another), N + 1 slot starts (the UAVs and the BS), N statuses, N actions and one
-// formation, over the 10 warm-up slots and the timed ones.
+// UAV, none to another), N statuses, N actions and one formation (a lockstep slot has no slot
+// start), over the 10 warm-up slots and the timed ones.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -14,7 +14,6 @@ inline void expect_flow_of_each_slot(const SlotFloorResult& r, int uavs, int slo
   EXPECT_EQ(r.slots, slots);
   EXPECT_EQ(r.observations, uavs * stepped);
   EXPECT_EQ(r.observations_foreign, 0);
-  EXPECT_EQ(r.slot_starts, (uavs + 1) * stepped);
   EXPECT_EQ(r.statuses, uavs * stepped);
   EXPECT_EQ(r.actions, uavs * stepped);
   EXPECT_EQ(r.formations, stepped);

@@ -32,8 +32,8 @@ constexpr auto kQuietTimeout = kMatchTimeout;
 const std::string kPrefix = "skyweave/bench/floor/";
 
 struct Counters {
-  std::atomic<long> observations{0}, observations_foreign{0}, slot_starts{0}, statuses{0},
-      actions{0}, formations{0};
+  std::atomic<long> observations{0}, observations_foreign{0}, statuses{0}, actions{0},
+      formations{0};
 
   // Read once the sessions are gone (no listener thread writes any more); the env adds its slot
   // times.
@@ -43,14 +43,13 @@ struct Counters {
     s.timed_s = timed_s;
     s.observations = observations;
     s.observations_foreign = observations_foreign;
-    s.slot_starts = slot_starts;
     s.statuses = statuses;
     s.actions = actions;
     s.formations = formations;
     return s;
   }
   long total() const {
-    return observations + observations_foreign + slot_starts + statuses + actions + formations;
+    return observations + observations_foreign + statuses + actions + formations;
   }
 };
 
@@ -59,7 +58,6 @@ class EnvRole {
  public:
   EnvRole(DdsSession& session, int uavs, long slots, Counters& count)
       : session_(session), uavs_(uavs), slots_(slots) {
-    slot_out_ = session.add_writer(Topic::kSlot, kPrefix + "slot");
     for (int i = 1; i <= uavs; ++i) {
       observation_out_.push_back(
           session.add_writer(Topic::kObservation, kPrefix + "observation", uav_name(i)));
@@ -81,8 +79,7 @@ class EnvRole {
   }
 
   bool matched() const {
-    bool ok = session_.matched_readers(slot_out_) == uavs_ + 1 &&
-              session_.matched_writers(action_in_) == uavs_ &&
+    bool ok = session_.matched_writers(action_in_) == uavs_ &&
               session_.matched_writers(formation_in_) == 1;
     for (int w : observation_out_) ok = ok && session_.matched_readers(w) == 1;
     return ok;
@@ -147,16 +144,12 @@ class EnvRole {
       o.slot(slot);
       session_.write(observation_out_[static_cast<std::size_t>(i)], Message(o));
     }
-    msg::SlotStart s;
-    s.run_id("floor");
-    s.slot(slot);
-    session_.write(slot_out_, Message(s));
   }
 
   DdsSession& session_;
   const int uavs_;
   const long slots_;
-  int slot_out_ = -1, action_in_ = -1, formation_in_ = -1;
+  int action_in_ = -1, formation_in_ = -1;
   std::vector<int> observation_out_;
   mutable std::mutex mutex_;
   std::condition_variable done_;
@@ -186,19 +179,17 @@ class BsRole {
           session_.write(formation_out_, Message(f));
         },
         read_partition(reader, Topic::kStatus));
-    slot_in_ = session.add_reader(Topic::kSlot, kPrefix + "slot",
-                                  [&count](Message&&) { ++count.slot_starts; });
   }
 
   bool matched() const {
     return session_.matched_readers(formation_out_) == 1 &&
-           session_.matched_writers(status_in_) == uavs_ && session_.matched_writers(slot_in_) == 1;
+           session_.matched_writers(status_in_) == uavs_;
   }
 
  private:
   DdsSession& session_;
   const int uavs_;
-  int formation_out_ = -1, status_in_ = -1, slot_in_ = -1;
+  int formation_out_ = -1, status_in_ = -1;
   std::mutex mutex_;
   int statuses_of_slot_ = 0;
 };
@@ -232,20 +223,17 @@ class UavRole {
           session_.write(action_out_, Message(a));
         },
         uav_name(id));
-    slot_in_ = session.add_reader(Topic::kSlot, kPrefix + "slot",
-                                  [&count](Message&&) { ++count.slot_starts; });
   }
 
   bool matched() const {
     return session_.matched_readers(status_out_) == 1 &&
            session_.matched_readers(action_out_) == 1 &&
-           session_.matched_writers(observation_in_) == 1 &&
-           session_.matched_writers(slot_in_) == 1;
+           session_.matched_writers(observation_in_) == 1;
   }
 
  private:
   DdsSession& session_;
-  int status_out_ = -1, action_out_ = -1, observation_in_ = -1, slot_in_ = -1;
+  int status_out_ = -1, action_out_ = -1, observation_in_ = -1;
 };
 
 void check_sizes(int uavs, int slots) {
@@ -331,7 +319,7 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots) {
         },
         uavs + 2);
     env_role.run();
-    // The last slot's slot starts may still be on their way: count them before closing.
+    // The last slot's answers are in; what the env wrote is acknowledged before closing.
     env.wait_for_acknowledgments(std::chrono::seconds(5));
     sessions.clear();
     took_us = env_role.took_us();
@@ -376,15 +364,13 @@ SlotFloorShare run_slot_floor_role(const DdsConfig& dds, const std::string& role
   if (role == "bs") {
     BsRole bs(*session, uavs, count);
     wait_for_match([&] { return bs.matched(); }, uavs + 2);
-    wait_until([&] { return count.statuses == uavs * stepped && count.slot_starts == stepped; },
-               count, role);
+    wait_until([&] { return count.statuses == uavs * stepped; }, count, role);
     end_session();
     return count.share();
   }
   UavRole uav(*session, id, count);
   wait_for_match([&] { return uav.matched(); }, uavs + 2);
-  wait_until([&] { return count.observations == stepped && count.slot_starts == stepped; }, count,
-             role);
+  wait_until([&] { return count.observations == stepped; }, count, role);
   end_session();
   return count.share();
 }
@@ -395,7 +381,6 @@ SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, in
   for (const SlotFloorShare& s : shares) {
     r.observations += s.observations;
     r.observations_foreign += s.observations_foreign;
-    r.slot_starts += s.slot_starts;
     r.statuses += s.statuses;
     r.actions += s.actions;
     r.formations += s.formations;

@@ -2,14 +2,14 @@
 // with nothing else, for `skyweave bench slot-floor` and `skyweave bench swarm`.
 //
 // Participants env, bs and uav 1..N with this project's QoS and partitions. Per slot: the env
-// writes one observation per UAV, each into its UAV's partition, then skyweave/slot (read by the
-// BS and every UAV), in the env role's order; UAV i answers its observation with a status (to the
-// BS) and an action (to the env), both from its own partition ("from uav i", read with the
-// pattern "from uav *"); the BS answers the N-th status with a formation (to the env); the env
-// starts the next slot once it holds N actions and the formation. Every answer is written on the
-// Fast DDS listener thread that took the sample; samples carry only their slot and UAV id; no
-// model, no validation, no metrics. What the swarm costs above this is the project's; this is
-// what the protocol costs on the machine. Topics skyweave/bench/floor/*.
+// writes one observation per UAV, each into its UAV's partition (a lockstep slot has no slot
+// start: the env role sends it only in realtime and at the run's end); UAV i answers its
+// observation with a status (to the BS) and an action (to the env), both from its own partition
+// ("from uav i", read with the pattern "from uav *"); the BS answers the N-th status with a
+// formation (to the env); the env starts the next slot once it holds N actions and the formation.
+// Every answer is written on the Fast DDS listener thread that took the sample; samples carry only
+// their slot and UAV id; no model, no validation, no metrics. What the swarm costs above this is
+// the project's; this is what the protocol costs on the machine. Topics skyweave/bench/floor/*.
 //
 // Two ways to run it: all N + 2 participants in this process (measure_slot_floor; intraprocess
 // delivery off, as in the ping-pong, so every sample goes through the transport of
@@ -34,7 +34,6 @@ struct SlotFloorResult {
   // Samples taken, all slots: what the flow must deliver is known in closed form (the test).
   long observations = 0;          // by the UAVs, each its own only
   long observations_foreign = 0;  // by a UAV, addressed to another (the partitions keep it 0)
-  long slot_starts = 0;           // by the UAVs and the BS
   long statuses = 0;              // by the BS
   long actions = 0;               // by the env
   long formations = 0;            // by the env
@@ -47,8 +46,7 @@ SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots);
 // What one participant of the floor took (its counters of SlotFloorResult) and, for the env, the
 // time of every slot stepped (warm-up included) and the timed slots' wall time.
 struct SlotFloorShare {
-  long observations = 0, observations_foreign = 0, slot_starts = 0, statuses = 0, actions = 0,
-       formations = 0;
+  long observations = 0, observations_foreign = 0, statuses = 0, actions = 0, formations = 0;
   std::vector<double> took_us;
   double timed_s = 0;
 };
