@@ -113,6 +113,9 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   std::ifstream in(dir / "summary.json");
   const auto s = nlohmann::json::parse(in);
   const double slots = s["episodes"].get<int>() > 0 ? o.slots : 0;
+  // The run's own resolved configuration says what auto became.
+  const std::string endpoints =
+      load_config((dir / "config.yaml").string(), {}).dds.endpoint_discovery;
   double bytes = 0;
   for (const auto& [topic, t] : s["topics"].items()) bytes += t["bytes"].get<double>();
   const double stepping_s = s["stepping_s"].is_number() ? s["stepping_s"].get<double>() : 0.0;
@@ -129,7 +132,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"slot_latency_us", {{"p50", p50}, {"p99", s["slot_latency_us"]["p99"]}}},
       {"bytes_per_slot", slots > 0 ? bytes / slots : 0.0},
       {"restart", o.restart_on_failure ? "on-failure" : "never"},
-      {"endpoint_discovery", config.dds.endpoint_discovery},
+      {"endpoint_discovery", endpoints},
       {"journal_bytes_per_slot", slots > 0 ? journal_bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},

@@ -174,9 +174,11 @@ void run_record(const RecordOptions& o) {
   if (dds.endpoint_discovery == "static") {
     throw std::invalid_argument(
         "record: run " + run.run_id +
-        " has dds.endpoint_discovery static: its processes tell only each other of their readers "
-        "and writers, and a recorder's would never match; record a run with simple endpoint "
-        "discovery");
+        " has dds.endpoint_discovery static (what auto becomes in a swarm with hub discovery "
+        "and no extra readers): its processes tell only each other of their readers and "
+        "writers, and a recorder's would never match; record a swarm started with --set "
+        "dds.extra_readers=1 (which also waits for the recorder before the first slot) or "
+        "dds.endpoint_discovery simple");
   }
   const int uavs = run.config.scenario.uavs.count;
   // env, bs and every UAV send their final metrics last (the collector sends none).

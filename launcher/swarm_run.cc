@@ -52,6 +52,13 @@ std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& pr
   return dds.transport == "default" && !profile.udpv4 ? "simple" : "hubs";
 }
 
+std::string pick_endpoint_discovery(const DdsConfig& dds) {
+  if (dds.endpoint_discovery != "auto") return dds.endpoint_discovery;
+  const bool fits = dds.discovery == "hubs" && dds.discovery_server.empty() &&
+                    dds.extra_readers == 0 && dds.security_dir.empty();
+  return fits ? "static" : "simple";
+}
+
 PickedDomain pick_domain(int domain, int participants, const std::string& discovery,
                          std::size_t start) {
   if (domain != 0) return {domain, std::nullopt};
@@ -105,6 +112,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   const std::string run_id = options.run_id.empty() ? make_run_id() : options.run_id;
   config.dds.transport = swarm_transport(base.dds, options.restart_on_failure);
   config.dds.discovery = pick_discovery(config.dds, profile);
+  config.dds.endpoint_discovery = pick_endpoint_discovery(config.dds);
   // Refused here rather than by every child once it started (auto may not have become hubs).
   dds::check_endpoint_discovery(config.dds);
   // Held until the swarm is over: no other launcher takes the domain meanwhile.

@@ -55,6 +55,13 @@ std::string swarm_transport(const DdsConfig& dds, bool restart_on_failure);
 // Any other value is returned as it is.
 std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& profile);
 
+// dds.endpoint_discovery auto, once dds.discovery is picked: static (hundreds of processes start
+// in seconds) where it works, that is under hub discovery with no dds.extra_readers, discovery
+// server or DDS Security; simple otherwise. Any other value is returned as it is. A participant
+// that joins from outside without being announced as an extra reader (`skyweave record` without
+// them, another vendor's subscriber) never matches a static run: such a run asks for simple.
+std::string pick_endpoint_discovery(const DdsConfig& dds);
+
 // dds.domain 0 (the default) lets the launcher pick one per run, so two swarms on one machine do
 // not share a domain; Fast DDS maps domains above 232 to invalid UDP ports. With hub discovery
 // every process has fixed ports (participant ids 0 .. participants-1), so a domain whose ports

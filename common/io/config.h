@@ -64,8 +64,9 @@ struct DdsConfig {
   // DDS's SEDP: every reader and writer announced and acknowledged, O(N) messages per hub) or
   // static (each process derives every peer's endpoints from the run's topology; nothing
   // announced: docs/protocol.md "Static endpoint discovery"). static needs dds.discovery hubs and
-  // leaves out recorders, extra readers and DDS Security.
-  std::string endpoint_discovery = "simple";
+  // leaves out recorders, extra readers and DDS Security; auto: static where `skyweave swarm`
+  // runs hub discovery and none of those is asked for, simple otherwise.
+  std::string endpoint_discovery = "auto";
   // Participants that are not the run's own processes (a recorder, another vendor's subscriber)
   // whose readers every writer of the run must have matched before the first slot
   // (docs/protocol.md, "Extra readers"); 0 = wait for the run's own processes only.

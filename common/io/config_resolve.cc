@@ -183,7 +183,7 @@ void check_endpoint_discovery(const ConfigDraft& d) {
   if (dds.endpoint_discovery != "static") return;
   const Origin& origin = d.origins.at("dds.endpoint_discovery");
   const auto fail = [&](const std::string& why) {
-    config_fail(origin, "dds.endpoint_discovery", "static " + why, "simple");
+    config_fail(origin, "dds.endpoint_discovery", "static " + why, "auto or simple");
   };
   if (dds.discovery == "simple") fail("needs dds.discovery hubs (or auto), not simple");
   if (dds.transport == "shm") fail("needs dds.discovery hubs, which dds.transport shm leaves out");

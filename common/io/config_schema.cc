@@ -334,11 +334,12 @@ std::vector<SchemaEntry> build_schema() {
              "simple: multicast (or the XML profile's), any hosts; hubs: one host, each process "
              "finds only its peers; auto: hubs in skyweave swarm unless shm, a discovery server "
              "or a profile's own discovery, else simple"),
-      choice("dds.endpoint_discovery", SKYWEAVE_FIELD(dds.endpoint_discovery), "simple",
-             names({"simple", "static"}),
+      choice("dds.endpoint_discovery", SKYWEAVE_FIELD(dds.endpoint_discovery), "auto",
+             names({"auto", "simple", "static"}),
              "simple: participants announce their readers and writers to each other; static: "
              "each derives its peers' from the run's topology (hubs only: starts hundreds of "
-             "processes in seconds; no recorder, extra readers or DDS Security)"),
+             "processes in seconds; no recorder, extra readers or DDS Security); auto: static "
+             "in skyweave swarm with hub discovery and none of those, else simple"),
       {"dds.discovery_server", "string", "\"\"", "", "HOST:PORT with PORT in [1, 65535], or empty",
        "Fast DDS discovery server; empty = simple discovery", read_discovery_server,
        [](const Config& c) { return text_node(c.dds.discovery_server); }},

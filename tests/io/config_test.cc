@@ -195,24 +195,27 @@ TEST(Config, StaticEndpointDiscoveryNeedsHubsAndNoOutsiders) {
   EXPECT_EQ(error_of("dds:\n  endpoint_discovery: static\n  discovery: hubs\n"), "");
   EXPECT_EQ(parse_config("dds: {endpoint_discovery: static}", "s.yaml").dds.endpoint_discovery,
             "static");
-  EXPECT_EQ(parse_config("{}", "s.yaml").dds.endpoint_discovery, "simple");
+  EXPECT_EQ(parse_config("{}", "s.yaml").dds.endpoint_discovery, "auto");
+  EXPECT_EQ(error_of("dds:\n  endpoint_discovery: auto\n  extra_readers: 1\n"), "");
   const std::string refused = "config error: s.yaml:2: dds.endpoint_discovery: static ";
   EXPECT_EQ(error_of("dds:\n  endpoint_discovery: static\n  discovery: simple\n"),
-            refused + "needs dds.discovery hubs (or auto), not simple (allowed: simple)");
+            refused + "needs dds.discovery hubs (or auto), not simple (allowed: auto or simple)");
   EXPECT_EQ(error_of("dds:\n  endpoint_discovery: static\n  transport: shm\n"),
             refused +
                 "needs dds.discovery hubs, which dds.transport shm leaves out (allowed: "
-                "simple)");
+                "auto or simple)");
   EXPECT_EQ(error_of("dds:\n  endpoint_discovery: static\n  discovery_server: h:11811\n"),
-            refused + "does not go with dds.discovery_server (allowed: simple)");
-  EXPECT_EQ(error_of("dds:\n  endpoint_discovery: static\n  extra_readers: 1\n"),
-            refused + "leaves out the dds.extra_readers: they would never match (allowed: simple)");
+            refused + "does not go with dds.discovery_server (allowed: auto or simple)");
+  EXPECT_EQ(
+      error_of("dds:\n  endpoint_discovery: static\n  extra_readers: 1\n"),
+      refused +
+          "leaves out the dds.extra_readers: they would never match (allowed: auto or simple)");
   const std::filesystem::path certs = std::filesystem::path(testing::TempDir()) / "static-certs";
   std::filesystem::create_directories(certs);
   for (const char* f : {"ca.pem", "governance.p7s"}) std::ofstream(certs / f) << "x";
   EXPECT_EQ(error_of("dds:\n  endpoint_discovery: static\n  security:\n    dir: " + certs.string() +
                      "\n"),
-            refused + "does not go with dds.security.dir (DDS Security) (allowed: simple)");
+            refused + "does not go with dds.security.dir (DDS Security) (allowed: auto or simple)");
   EXPECT_EQ(error_of("dds:\n  endpoint_discovery: sedp\n").substr(0, 66),
             "config error: s.yaml:2: dds.endpoint_discovery: sedp is not an all");
 }
