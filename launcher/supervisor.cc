@@ -206,15 +206,15 @@ void Supervisor::record_exit(Child& child, int wait_status, bool stopping) {
   } else {
     cause = "exited with status " + std::to_string(WEXITSTATUS(wait_status));
   }
-  std::optional<std::string> verdict =
-      child.spec.name + (WIFSIGNALED(wait_status) ? " was " : " ") + cause;
+  std::string own_verdict = child.spec.name + (WIFSIGNALED(wait_status) ? " was " : " ") + cause;
+  std::optional<std::string> verdict = own_verdict;
   if (on_failure_ && !stopping_ && restarting_) {
     verdict = on_failure_(child.spec, cause);
     if (!verdict) {
       if (restart_delay_.count() > 0) {
         child.state = State::kRestarting;
         child.restart_at = std::chrono::steady_clock::now() + restart_delay_;
-        child.failure = child.spec.name + (WIFSIGNALED(wait_status) ? " was " : " ") + cause;
+        child.failure = std::move(own_verdict);
         return;
       }
       return restart(child);

@@ -54,9 +54,7 @@ std::string pick_discovery(const DdsConfig& dds, const dds::ProfileDiscovery& pr
 
 std::string pick_endpoint_discovery(const DdsConfig& dds) {
   if (dds.endpoint_discovery != "auto") return dds.endpoint_discovery;
-  const bool fits = dds.discovery == "hubs" && dds.discovery_server.empty() &&
-                    dds.extra_readers == 0 && dds.security_dir.empty();
-  return fits ? "static" : "simple";
+  return dds::why_not_static(dds) ? "simple" : "static";
 }
 
 PickedDomain pick_domain(int domain, int participants, const std::string& discovery,

@@ -5,6 +5,7 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -124,21 +125,24 @@ std::string static_discovery_xml(
   return xml.str();
 }
 
+std::optional<std::string> why_not_static(const DdsConfig& dds) {
+  if (dds.discovery != "hubs") {
+    return "needs hub discovery (one host, the processes skyweave swarm starts), and this "
+           "process runs dds.discovery " +
+           dds.discovery;
+  }
+  if (!dds.discovery_server.empty()) return "does not go with dds.discovery_server";
+  if (dds.extra_readers > 0) return "leaves out dds.extra_readers: they would never match";
+  if (!dds.security_dir.empty()) return "does not go with DDS Security (dds.security.dir)";
+  return std::nullopt;
+}
+
 void check_endpoint_discovery(const DdsConfig& dds) {
   if (dds.endpoint_discovery != "static") return;
-  const auto fail = [](const std::string& why) {
-    throw std::invalid_argument("dds.endpoint_discovery static " + why +
+  if (const auto why = why_not_static(dds)) {
+    throw std::invalid_argument("dds.endpoint_discovery static " + *why +
                                 "; set dds.endpoint_discovery simple");
-  };
-  if (dds.discovery != "hubs") {
-    fail(
-        "needs hub discovery (one host, the processes skyweave swarm starts), and this "
-        "process runs dds.discovery " +
-        dds.discovery);
   }
-  if (!dds.discovery_server.empty()) fail("does not go with dds.discovery_server");
-  if (dds.extra_readers > 0) fail("leaves out dds.extra_readers: they would never match");
-  if (!dds.security_dir.empty()) fail("does not go with DDS Security (dds.security.dir)");
 }
 
 }  // namespace skyweave::dds

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "common/io/config.h"
@@ -21,8 +22,12 @@ std::string static_discovery_xml(
     const StaticPeers& told, const DdsConfig& dds,
     const std::function<std::string(const std::string&)>& participant_name);
 
-// Throws std::invalid_argument when dds.endpoint_discovery static cannot work with the rest of
-// `dds` as the process runs it (dds.discovery resolved: auto has become hubs or simple).
+// Why static endpoint discovery cannot work with the rest of `dds` as the process runs it
+// (dds.discovery resolved: auto has become hubs or simple); nullopt when it can.
+std::optional<std::string> why_not_static(const DdsConfig& dds);
+
+// Throws std::invalid_argument, saying why_not_static, when dds.endpoint_discovery is static and
+// cannot work.
 void check_endpoint_discovery(const DdsConfig& dds);
 
 }  // namespace skyweave::dds
