@@ -108,12 +108,15 @@ WatchedRun watch_swarm(const std::string& args, const std::string& run_id) {
   return w;
 }
 
-// The sizes of the participants' own shared-memory segments: fastrtps_ and 16 hex digits.
+// The sizes of the participants' own shared-memory segments: fastrtps_ and 16 hex digits, with
+// the `_el` lock file its participant holds while it lives. (A run's processes have also been
+// seen to map a 1024-byte fastrtps_ file with no lock beside it, in one run out of a few: not a
+// participant's segment.)
 std::vector<std::uintmax_t> participant_segments(const ShmFiles& files) {
   const std::regex segment("fastrtps_[0-9a-f]{16}");
   std::vector<std::uintmax_t> sizes;
   for (const auto& [name, size] : files) {
-    if (std::regex_match(name, segment)) sizes.push_back(size);
+    if (std::regex_match(name, segment) && files.count(name + "_el")) sizes.push_back(size);
   }
   return sizes;
 }
