@@ -69,6 +69,8 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   namespace fs = std::filesystem;
   Config config = base;
   config.scenario.uavs.count = o.uavs;
+  // The swarm, its floor and the round trip with this N's heartbeat period.
+  config.dds.heartbeat_ms = config.dds.heartbeat_period_ms(o.uavs);
   config.scenario.uavs.start.assign(o.uavs, config.scenario.bs.position);
   config.waypoints.clear();
   config.scenario.episode_slots = o.slots;

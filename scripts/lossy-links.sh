@@ -3,13 +3,14 @@
 # (a bridge in a namespace of its own, multicast dropped by nft, discovery through
 # fast-discovery-server, dds.transport udp), each host dropping at random LOSS % of the UDP packets
 # that reach it from the others, and the same lockstep 3-UAV BO-MADDPG run at each rate. Fast DDS's
-# reliable topics must recover every lost sample (heartbeat dds.heartbeat_ms, 100 ms by default, no
-# NACK response delay: apply_reliability_timing in common/transport/dds/qos.cc), so the CSVs and checkpoint must stay
-# those of `skyweave sim` byte for byte at every rate; what the loss costs is time.
+# reliable topics must recover every lost sample (heartbeat dds.heartbeat_ms, 100 ms by default
+# at 3 UAVs, no NACK response delay: apply_reliability_timing in common/transport/dds/qos.cc), so
+# the CSVs and checkpoint must stay those of `skyweave sim` byte for byte at every rate; what the
+# loss costs is time.
 #
 #   scripts/lossy-links.sh BIN_DIR [LOSS_PERCENT...]    (integers 0-100, default: 5 20)
 #   STALL_S=60 scripts/lossy-links.sh ...                (clock.stall_s of the roles, default 30)
-#   HEARTBEAT_MS=10 scripts/lossy-links.sh ...           (dds.heartbeat_ms of the roles, default 100)
+#   HEARTBEAT_MS=10 scripts/lossy-links.sh ...           (dds.heartbeat_ms of the roles; auto: 100)
 #
 #   host a  10.77.0.1  skyweave-env, skyweave collect
 #   host b  10.77.0.2  skyweave-bs, fast-discovery-server -i 0 (port 11811)

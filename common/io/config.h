@@ -5,6 +5,7 @@
 // and the launcher exits 2 on it before it writes anything.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -43,7 +44,8 @@ struct DdsConfig {
   std::string transport = "default";  // default | shm | udp
   // Reliability timing: how often a writer announces what it sent (a reader then asks again for
   // what it lost), and how long a writer waits before it answers such a request.
-  double heartbeat_ms = 100.0;
+  // heartbeat_ms 0 = auto (heartbeat_period_ms).
+  double heartbeat_ms = 0.0;
   double nack_delay_ms = 0.0;
   // The shared-memory segment of each participant, KiB, where its outgoing samples wait for their
   // readers; 0 = auto: Fast DDS's 512 KiB, except a training run's BS, whose segment holds two of
@@ -74,6 +76,16 @@ struct DdsConfig {
   // DDS Security (docs/protocol.md "Security"): a folder of `scripts/make-certs.sh` (the CA, each
   // role's certificate, key and signed permissions, the signed governance); empty = off.
   std::string security_dir;
+
+  // The heartbeat period of a swarm of `uavs` UAVs: heartbeat_ms, or for 0 (auto) 100 ms up to 16
+  // UAVs and 100 ms x N / 16 above. A writer whose last sample is not yet acknowledged sends a
+  // heartbeat each period and its reader answers it: a cost per second in each of the ~3N
+  // writers, while a lockstep slot lasts longer the more UAVs there are, so a fixed period would
+  // take a share of each slot that grows with N (docs/performance.md "Hundreds of UAV
+  // processes"). The price: a lost sample waits up to one period.
+  double heartbeat_period_ms(int uavs) const {
+    return heartbeat_ms > 0 ? heartbeat_ms : 100.0 * std::max(1.0, uavs / 16.0);
+  }
 };
 
 // What the UAVs run and what the BS learns (`learn.algo`, or `--algo`; docs/learning.md).

@@ -202,6 +202,14 @@ void check_udp_receive_buffer(const ConfigDraft& d) {
               "0 (auto) or [64, 1048576]");
 }
 
+// Below 1 ms a period would only spend CPU on heartbeats (0 is auto).
+void check_heartbeat(const ConfigDraft& d) {
+  const double ms = d.config.dds.heartbeat_ms;
+  if (ms == 0 || ms >= 1) return;
+  config_fail(d.origins.at("dds.heartbeat_ms"), "dds.heartbeat_ms",
+              format_number(ms) + " ms is less than 1 ms", "0 (auto) or [1, 10000]");
+}
+
 // A UAV is lost after ceil(lost_ms / slot_ms) missed slots: below one slot the rule would mark a
 // UAV lost for the very first action it misses, whatever lost_ms says.
 void check_lost(const ConfigDraft& d) {
@@ -221,6 +229,7 @@ Config resolve_config(ConfigDraft draft) {
   check_discovery(draft);
   check_endpoint_discovery(draft);
   check_udp_receive_buffer(draft);
+  check_heartbeat(draft);
   check_lost(draft);
   resolve_learned_formation(draft);
   std::vector<Vec2> start = resolve_uav_start(draft);

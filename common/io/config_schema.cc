@@ -313,10 +313,10 @@ std::vector<SchemaEntry> build_schema() {
       choice("dds.transport", SKYWEAVE_FIELD(dds.transport), "default",
              names({"default", "shm", "udp"}),
              "Fast DDS transport; default: the XML profile's (else shared memory + UDP)"),
-      number("dds.heartbeat_ms", SKYWEAVE_FIELD(dds.heartbeat_ms), "100", "ms",
-             Range{.lo = 1.0, .hi = 10000.0},
+      number("dds.heartbeat_ms", SKYWEAVE_FIELD(dds.heartbeat_ms), "0", "ms",
+             Range{.lo = 0.0, .hi = 10000.0},
              "writers' heartbeat period: how soon a reader learns of a lost sample and asks for "
-             "it again"),
+             "it again; 0 = auto (100 ms up to 16 UAVs, 100 x N / 16 above)"),
       number("dds.nack_delay_ms", SKYWEAVE_FIELD(dds.nack_delay_ms), "0", "ms",
              Range{.lo = 0.0, .hi = 10000.0},
              "how long a writer waits before it resends what a "

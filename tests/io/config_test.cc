@@ -231,6 +231,31 @@ TEST(Config, AUdpReceiveBufferHoldsAFastDdsMessage) {
             "[0, 1048576])");
 }
 
+TEST(Config, AHeartbeatIsAutoOrAtLeastAMillisecond) {
+  EXPECT_EQ(parse_config("{}", "s.yaml").dds.heartbeat_ms, 0.0);  // auto
+  EXPECT_EQ(error_of("dds:\n  heartbeat_ms: 0.5\n"),
+            "config error: s.yaml:2: dds.heartbeat_ms: 0.5 ms is less than 1 ms (allowed: 0 (auto) "
+            "or [1, 10000])");
+  EXPECT_EQ(error_of("dds:\n  heartbeat_ms: 1\n"), "");
+  EXPECT_EQ(error_of("dds:\n  heartbeat_ms: 0\n"), "");
+  EXPECT_EQ(error_of("dds:\n  heartbeat_ms: -1\n"),
+            "config error: s.yaml:2: dds.heartbeat_ms: -1 is out of range (allowed: [0, 10000])");
+}
+
+// Auto: 100 ms up to 16 UAVs, then 100 ms per 16 UAVs (hand-worked: 20 -> 125, 256 -> 1600);
+// a period that was set stays whatever N.
+TEST(Config, TheAutoHeartbeatGrowsWithTheSwarmAboveSixteenUavs) {
+  DdsConfig dds;
+  EXPECT_EQ(dds.heartbeat_period_ms(1), 100.0);
+  EXPECT_EQ(dds.heartbeat_period_ms(16), 100.0);
+  EXPECT_EQ(dds.heartbeat_period_ms(20), 125.0);
+  EXPECT_EQ(dds.heartbeat_period_ms(32), 200.0);
+  EXPECT_EQ(dds.heartbeat_period_ms(256), 1600.0);
+  dds.heartbeat_ms = 10;
+  EXPECT_EQ(dds.heartbeat_period_ms(1), 10.0);
+  EXPECT_EQ(dds.heartbeat_period_ms(256), 10.0);
+}
+
 TEST(Config, LearningRunsTakeEitherClock) {
   for (const char* algo : {"none", "bo", "layered", "joint", "bo_maddpg"}) {
     EXPECT_EQ(error_of(std::string("clock:\n  mode: realtime\nlearn:\n  algo: ") + algo + "\n"), "")

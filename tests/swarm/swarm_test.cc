@@ -65,9 +65,10 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   expect_same_csvs(dir / "sim", dir / "swarm");
   // The transport the processes ran on, as the run's config.yaml gives it to them.
   const std::string ran_on = std::string(c.restart) == "never" ? c.transport : "udp";
-  EXPECT_NE(read_file(dir / "swarm" / "config.yaml").find("  transport: " + ran_on + "\n"),
-            std::string::npos)
-      << ran_on;
+  const std::string ran_with = read_file(dir / "swarm" / "config.yaml");
+  EXPECT_NE(ran_with.find("  transport: " + ran_on + "\n"), std::string::npos) << ran_on;
+  // The heartbeat period every process used, auto resolved: 100 ms for up to 16 UAVs.
+  EXPECT_NE(ran_with.find("  heartbeat_ms: 100\n"), std::string::npos) << ran_with;
   const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
   EXPECT_EQ(summary["mode"], "swarm");
   EXPECT_GT(summary["topics"]["skyweave/action"]["messages"].get<long>(), 0);

@@ -263,5 +263,14 @@ TEST(EndpointQos, HeartbeatAndNackDelayComeFromTheConfig) {
   EXPECT_EQ(times.nackResponseDelay.nanosec, 2'000'000u);
 }
 
+// A period left at 0 (auto) by a participant told of no swarm is the smallest swarm's: 100 ms.
+TEST(EndpointQos, AnAutoHeartbeatOfNoSwarmIsAHundredMilliseconds) {
+  fdds::DataWriterQos writer;
+  dds::apply_writer_qos(writer, Topic::kStatus, DdsConfig{});
+  const auto& times = writer.reliable_writer_qos().times;
+  EXPECT_EQ(times.heartbeatPeriod.seconds, 0);
+  EXPECT_EQ(times.heartbeatPeriod.nanosec, 100'000'000u);
+}
+
 }  // namespace
 }  // namespace skyweave

@@ -1,9 +1,9 @@
 // The QoS of every skyweave topic (docs/protocol.md) and of the participant. Internal to the DDS
 // adapter; declared with forward declarations so that this header stays free of Fast DDS.
 //
-// Per topic (all RELIABLE; heartbeat dds.heartbeat_ms, 100 ms, and NACK response delay
-// dds.nack_delay_ms, 0, because Fast DDS's 3 s default heartbeat would stall a lockstep slot for
-// 3 s after one lost packet):
+// Per topic (all RELIABLE; heartbeat dds.heartbeat_ms, by default 100 ms up to 16 UAVs and
+// 100 ms x N / 16 above, and NACK response delay dds.nack_delay_ms, 0, because Fast DDS's 3 s
+// default heartbeat would stall a lockstep slot for 3 s after one lost packet):
 //   slot                          TRANSIENT_LOCAL KEEP_LAST 16
 //   observation/proposal/action/  TRANSIENT_LOCAL KEEP_LAST 64 per instance (keyed by uav)
 //   status
