@@ -109,9 +109,8 @@ WatchedRun watch_swarm(const std::string& args, const std::string& run_id) {
 }
 
 // The sizes of the participants' own shared-memory segments: fastrtps_ and 16 hex digits, with
-// the `_el` lock file its participant holds while it lives. (A run's processes have also been
-// seen to map a 1024-byte fastrtps_ file with no lock beside it, in one run out of a few: not a
-// participant's segment.)
+// the `_el` lock file its participant holds while it lives. (A run's processes may also map a
+// 1024-byte fastrtps_ file with no lock beside it: not a participant's segment.)
 std::vector<std::uintmax_t> participant_segments(const ShmFiles& files) {
   const std::regex segment("fastrtps_[0-9a-f]{16}");
   std::vector<std::uintmax_t> sizes;
