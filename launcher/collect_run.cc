@@ -22,8 +22,7 @@ DdsOptions launcher_dds_options(const Config& config, const std::string& run_id,
   dds.run_id = run_id;
   dds.self = "launcher";
   dds.topology = swarm_topology(config.scenario.uavs.count, topic_use(config));
-  dds.dds = config.dds;
-  dds.dds.heartbeat_ms = config.dds.heartbeat_period_ms(config.scenario.uavs.count);
+  dds.dds = config.dds.of_swarm(config.scenario.uavs.count);
   dds.profile_file = dds_profile;
   dds.stall_s = config.clock.stall_s;
   dds.discovery_timeout_s = discovery_timeout_s;

@@ -112,7 +112,7 @@ void run_swarm(const Config& base, const SwarmOptions& given) {
   config.dds.discovery = pick_discovery(config.dds, profile);
   config.dds.endpoint_discovery = pick_endpoint_discovery(config.dds);
   // The run's config.yaml holds the period (auto resolved for this N), as every child uses it.
-  config.dds.heartbeat_ms = config.dds.heartbeat_period_ms(config.scenario.uavs.count);
+  config.dds = config.dds.of_swarm(config.scenario.uavs.count);
   // Refused here rather than by every child once it started (auto may not have become hubs).
   dds::check_endpoint_discovery(config.dds);
   // Held until the swarm is over: no other launcher takes the domain meanwhile.

@@ -128,8 +128,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
     options.run_id = a.run_id;
     options.self = role->name();
     options.topology = swarm_topology(config.scenario.uavs.count, topic_use(config));
-    options.dds = config.dds;
-    options.dds.heartbeat_ms = config.dds.heartbeat_period_ms(uavs);
+    options.dds = config.dds.of_swarm(uavs);
     // UDP alone has no segment to size.
     if (options.dds.shm_segment_kb == 0 && options.dds.transport != "udp") {
       options.dds.shm_segment_kb = a.shm_segment_kb;

@@ -86,6 +86,12 @@ struct DdsConfig {
   double heartbeat_period_ms(int uavs) const {
     return heartbeat_ms > 0 ? heartbeat_ms : 100.0 * std::max(1.0, uavs / 16.0);
   }
+  // This configuration with the auto period resolved for a swarm of `uavs` UAVs (a set one stays).
+  DdsConfig of_swarm(int uavs) const {
+    DdsConfig resolved = *this;
+    resolved.heartbeat_ms = heartbeat_period_ms(uavs);
+    return resolved;
+  }
 };
 
 // What the UAVs run and what the BS learns (`learn.algo`, or `--algo`; docs/learning.md).

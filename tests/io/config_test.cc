@@ -251,9 +251,12 @@ TEST(Config, TheAutoHeartbeatGrowsWithTheSwarmAboveSixteenUavs) {
   EXPECT_EQ(dds.heartbeat_period_ms(20), 125.0);
   EXPECT_EQ(dds.heartbeat_period_ms(32), 200.0);
   EXPECT_EQ(dds.heartbeat_period_ms(256), 1600.0);
+  EXPECT_EQ(dds.of_swarm(64).heartbeat_ms, 400.0);
+  EXPECT_EQ(dds.heartbeat_ms, 0.0);  // resolving makes a copy
   dds.heartbeat_ms = 10;
   EXPECT_EQ(dds.heartbeat_period_ms(1), 10.0);
   EXPECT_EQ(dds.heartbeat_period_ms(256), 10.0);
+  EXPECT_EQ(dds.of_swarm(256).heartbeat_ms, 10.0);
 }
 
 TEST(Config, LearningRunsTakeEitherClock) {

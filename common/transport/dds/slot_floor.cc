@@ -283,17 +283,12 @@ int uav_id_of(const std::string& role, int uavs) {
   return error == std::errc() && at == last && id >= 1 && id <= uavs ? id : 0;
 }
 
-// The floor's writers heartbeat as a swarm of `uavs` UAVs does (DdsConfig::heartbeat_period_ms).
-DdsConfig of_swarm(DdsConfig dds, int uavs) {
-  dds.heartbeat_ms = dds.heartbeat_period_ms(uavs);
-  return dds;
-}
-
 }  // namespace
 
 SlotFloorResult measure_slot_floor(const DdsConfig& given, int uavs, int slots) {
   check_sizes(uavs, slots);
-  const DdsConfig dds = of_swarm(given, uavs);
+  // The floor's writers heartbeat as a swarm of `uavs` UAVs does.
+  const DdsConfig dds = given.of_swarm(uavs);
   const dds::ScopedIntraprocessOff intraprocess_off;
   Counters count;  // outlives the sessions, whose listener threads write it
   std::vector<double> took_us;
@@ -338,7 +333,8 @@ SlotFloorResult measure_slot_floor(const DdsConfig& given, int uavs, int slots) 
 SlotFloorShare run_slot_floor_role(const DdsConfig& given, const std::string& role, int uavs,
                                    int slots) {
   check_sizes(uavs, slots);
-  const DdsConfig dds = of_swarm(given, uavs);
+  // The floor's writers heartbeat as a swarm of `uavs` UAVs does.
+  const DdsConfig dds = given.of_swarm(uavs);
   const int id = uav_id_of(role, uavs);
   if (role != "env" && role != "bs" && id == 0) {
     throw std::invalid_argument("slot-floor: no role '" + role + "' (env, bs or uav 1.." +
