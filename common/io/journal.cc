@@ -96,35 +96,46 @@ JournalWriter::JournalWriter(const std::filesystem::path& file) : name_(file.str
       ::close(fd_);
       throw std::runtime_error("journal " + name_ + ": " + error);
     }
-    bytes_ = kHeader.size();
+    written_ = kHeader.size();
   } else {
     if (::ftruncate(fd_, static_cast<off_t>(existing.valid_bytes)) != 0) {
       const std::string error = errno_text();
       ::close(fd_);
       throw std::runtime_error("journal " + name_ + ": cannot cut off the torn tail: " + error);
     }
-    bytes_ = existing.valid_bytes;
+    written_ = existing.valid_bytes;
   }
 }
 
 JournalWriter::~JournalWriter() {
+  try {
+    flush();
+  } catch (const std::runtime_error&) {
+  }
   if (fd_ >= 0) ::close(fd_);
 }
 
 void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
-  write_record(fd_, kind, payload);
-  bytes_ += buffer_.size();
+  encode_record(pending_, kind, payload);
+  ++pending_records_;
+}
+
+void JournalWriter::flush() {
+  if (pending_.empty()) return;
+  write_all(fd_, pending_, name_);
+  written_ += pending_.size();
+  pending_.clear();
+  pending_records_ = 0;
 }
 
 void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
   const std::string tmp = name_ + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("journal " + tmp + ": " + errno_text());
+  std::string file(kHeader);
+  encode_record(file, kind, payload);
   try {
-    if (::write(fd, kHeader.data(), kHeader.size()) != static_cast<ssize_t>(kHeader.size())) {
-      throw std::runtime_error("journal " + tmp + ": write: " + errno_text());
-    }
-    write_record(fd, kind, payload);
+    write_all(fd, file, tmp);
     if (::rename(tmp.c_str(), name_.c_str()) != 0) {
       throw std::runtime_error("journal " + tmp + ": rename over " + name_ + ": " + errno_text());
     }
@@ -136,22 +147,27 @@ void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
   // The renamed file is the journal now; its descriptor appends to it.
   ::close(fd_);
   fd_ = fd;
-  bytes_ = kHeader.size() + buffer_.size();
+  written_ = file.size();
+  pending_.clear();
+  pending_records_ = 0;
 }
 
-void JournalWriter::write_record(int fd, std::uint8_t kind, std::string_view payload) {
+void JournalWriter::encode_record(std::string& out, std::uint8_t kind,
+                                  std::string_view payload) const {
   if (payload.size() > 0xFFFFFFFFU)
     throw std::runtime_error("journal " + name_ + ": record too large");
-  buffer_.clear();
-  put_u32(buffer_, static_cast<std::uint32_t>(payload.size()));
-  put_u32(buffer_, record_crc(kind, payload));
-  buffer_.push_back(static_cast<char>(kind));
-  buffer_.append(payload);
+  put_u32(out, static_cast<std::uint32_t>(payload.size()));
+  put_u32(out, record_crc(kind, payload));
+  out.push_back(static_cast<char>(kind));
+  out.append(payload);
+}
+
+void JournalWriter::write_all(int fd, const std::string& bytes, const std::string& name) const {
   std::size_t done = 0;
-  while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd, buffer_.data() + done, buffer_.size() - done);
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("journal " + name_ + ": write: " + errno_text());
+    if (n <= 0) throw std::runtime_error("journal " + name + ": write: " + errno_text());
     done += static_cast<std::size_t>(n);
   }
 }

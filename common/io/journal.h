@@ -3,10 +3,13 @@
 // (docs/protocol.md "Crash survival").
 //
 // Layout: the 8 bytes "SKYJRNL1", then records of [u32 payload length][u32 CRC-32 of kind and
-// payload][u8 kind][payload], little-endian. Each record goes out in one write(2) on an O_APPEND
-// descriptor: once append() returns, the record survives the death of the process (the page cache
+// payload][u8 kind][payload], little-endian. append() keeps a record in memory; flush() writes
+// every record kept in one write(2) on an O_APPEND descriptor (a system call costs more than the
+// bytes it copies, and a role journals many events for each one whose outputs must not go out
+// before them). Once flush() returns, the records survive the death of the process (the page cache
 // is the kernel's), though not that of the machine (no fsync: a restart replays a crashed
-// process, not a crashed host). A kill during a write leaves at most one torn record at the end;
+// process, not a crashed host); what a death loses is the records appended since the last flush.
+// A kill during a write leaves what came before whole and at most one torn record at the end;
 // opening the file finds it by its length or checksum and cuts it off, keeping every complete one.
 // A journal can also start over from one record that stands for everything before it (a role's
 // snapshot): the new file is written beside the old one and renamed over it, so a kill at any
@@ -44,24 +47,33 @@ class JournalWriter {
   // Creates `file` with its header, or opens an existing journal and cuts off a torn tail (the
   // caller has read it first with read_journal). Throws std::runtime_error naming the file.
   explicit JournalWriter(const std::filesystem::path& file);
+  // Flushes what is kept (a failed write loses those records: a destructor does not throw).
   ~JournalWriter();
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
 
-  // One record, in one write(2). Throws std::runtime_error on a short write (disk full).
+  // One record, kept until the next flush().
   void append(std::uint8_t kind, std::string_view payload);
-  // The journal becomes the header and this one record: FILE.tmp, then renamed over FILE.
+  // Writes the records kept, in one write(2). Throws std::runtime_error on a failed write (disk
+  // full).
+  void flush();
+  // The journal becomes the header and this one record, which stands for everything before it
+  // (the records kept are dropped unwritten): FILE.tmp, then renamed over FILE.
   void replace(std::uint8_t kind, std::string_view payload);
-  // The file's size: the header and the records written.
-  std::uint64_t bytes_written() const { return bytes_; }
+  // Records appended and not yet flushed.
+  std::size_t pending() const { return pending_records_; }
+  // The journal's size once flushed: the header and every record appended.
+  std::uint64_t bytes_written() const { return written_ + pending_.size(); }
 
  private:
-  void write_record(int fd, std::uint8_t kind, std::string_view payload);
+  void encode_record(std::string& out, std::uint8_t kind, std::string_view payload) const;
+  void write_all(int fd, const std::string& bytes, const std::string& name) const;
 
   int fd_ = -1;
   std::string name_;
-  std::string buffer_;  // header + payload of the record being written, reused
-  std::uint64_t bytes_ = 0;
+  std::string pending_;  // the records kept, encoded; reused
+  std::size_t pending_records_ = 0;
+  std::uint64_t written_ = 0;  // the file's size
 };
 
 }  // namespace skyweave

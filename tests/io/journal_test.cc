@@ -1,7 +1,8 @@
 // The journal a restarted role replays: records read back as written, and a file cut anywhere in
 // its last record (what a kill during write(2) leaves) or with a corrupt last record loses that
-// record only, the writer cutting it off before appending; a journal replaced by one record (a
-// snapshot) holds that record and what follows it, and a replacement cut short leaves the old one.
+// record only, the writer cutting it off before appending; appended records reach the file at a
+// flush; a journal replaced by one record (a snapshot) holds that record and what follows it, and
+// a replacement cut short leaves the old one.
 #include "common/io/journal.h"
 
 #include <gtest/gtest.h>
@@ -63,6 +64,32 @@ TEST(Journal, RecordsReadBackAsWrittenWithTheirSize) {
   }
   ASSERT_EQ(read_journal(file).records.size(), 4U);
   EXPECT_EQ(read_journal(file).records[3].payload, "more");
+}
+
+// Appended records reach the file at a flush (or when the writer goes), all of them, in order;
+// a replacement drops the ones not yet written, as its one record stands for them.
+TEST(Journal, AppendedRecordsReachTheFileAtTheNextFlush) {
+  const auto file = fresh("flushed.journal");
+  {
+    JournalWriter w(file);
+    w.append(1, "a");
+    w.append(2, "bb");
+    EXPECT_EQ(w.pending(), 2U);
+    EXPECT_EQ(std::filesystem::file_size(file), 8U);  // the header only
+    w.flush();
+    EXPECT_EQ(std::filesystem::file_size(file), 8U + (9 + 1) + (9 + 2));
+    w.append(3, "ccc");
+    w.append(4, "dddd");
+    w.replace(5, "s");
+    EXPECT_EQ(w.pending(), 0U);
+    EXPECT_EQ(w.bytes_written(), 8U + 9 + 1);
+    w.append(6, "after");
+  }
+  const JournalContents c = read_journal(file);
+  ASSERT_EQ(c.records.size(), 2U);
+  EXPECT_EQ(c.records[0].kind, 5);
+  EXPECT_EQ(c.records[1].payload, "after");
+  EXPECT_EQ(c.valid_bytes, 8U + (9 + 1) + (9 + 5));
 }
 
 TEST(Journal, ATornLastRecordIsDroppedAtEveryCutAndTheRestKept) {
@@ -135,6 +162,11 @@ TEST(Journal, AReplacedJournalHoldsItsOneRecordAndWhatFollows) {
   w.replace(4, "snapshot");
   EXPECT_EQ(w.bytes_written(), 8U + 9 + 8);
   w.append(2, "m2");
+  // m2 waits for the next flush.
+  EXPECT_EQ(read_journal(file).records.size(), 1U);
+  EXPECT_EQ(w.pending(), 1U);
+  w.flush();
+  EXPECT_EQ(w.pending(), 0U);
   const JournalContents c = read_journal(file);
   ASSERT_EQ(c.records.size(), 2U);
   EXPECT_EQ(c.records[0].kind, 4);

@@ -21,6 +21,7 @@
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
 #include "common/transport/dds/static_discovery.h"
+#include "common/transport/topic_history.h"
 #include "common/transport/topology.h"
 #include "common/transport/writer_binding.h"
 
@@ -31,49 +32,12 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 
-struct TopicQos {
-  bool keep_all = false;
-  int depth = 1;  // KEEP_LAST depth (per instance for keyed topics)
-  bool transient_local = false;
-};
-
-// Every topic a restartable role reads is transient local: the restarted process's new readers
-// get the last samples of every writer, among them the ones its predecessor died before it
-// journaled (common/app/journaled_role.h). Metrics go to the launcher alone, which is not
-// restarted.
-TopicQos topic_qos(Topic kind) {
-  switch (kind) {
-    case Topic::kSlot:
-      return {false, 16, true};
-    case Topic::kObservation:
-    case Topic::kProposal:
-    case Topic::kAction:
-    case Topic::kStatus:
-      return {false, 64, true};
-    case Topic::kExperience:
-      // Not KEEP_ALL: a dead BS's reader stays matched until its lease runs out, acknowledging
-      // nothing, and a bounded KEEP_ALL history would block the UAVs' writes meanwhile (an
-      // unbounded transient local one would grow forever). The BS takes every sample on arrival,
-      // so none of 1024 per UAV is ever overwritten before its reader has it.
-      return {false, 1024, true};
-    case Topic::kFormation:
-      return {false, 64, true};
-    case Topic::kPolicy:
-      return {false, 8, true};
-    case Topic::kMetrics:
-      return {true, 0, false};
-    case Topic::kReady:
-      return {false, 1, true};
-  }
-  throw std::logic_error("qos: unknown topic");
-}
-
 // Fast DDS sizes a KEEP_LAST history as depth x max_instances, so instances need a finite bound:
 // 4096 covers every UAV the IDL allows (1024) plus env, bs, launcher. KEEP_ALL is bounded only by
 // the run's length: readers take every sample at once, so histories empty on acknowledgement.
 constexpr int kMaxInstances = 4096;
 
-void apply_limits(fdds::ResourceLimitsQosPolicy& limits, const TopicQos& q) {
+void apply_limits(fdds::ResourceLimitsQosPolicy& limits, const TopicHistory& q) {
   limits.max_instances = kMaxInstances;
   if (q.keep_all) {
     limits.max_samples = fdds::LENGTH_UNLIMITED;
@@ -85,7 +49,7 @@ void apply_limits(fdds::ResourceLimitsQosPolicy& limits, const TopicQos& q) {
   limits.allocated_samples = 4;
 }
 
-void apply_history(fdds::HistoryQosPolicy& history, const TopicQos& q) {
+void apply_history(fdds::HistoryQosPolicy& history, const TopicHistory& q) {
   history.kind = q.keep_all ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
   history.depth = q.keep_all ? 1 : q.depth;
 }
@@ -287,7 +251,7 @@ void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds
 }
 
 void apply_writer_qos(fdds::DataWriterQos& qos, Topic kind, const DdsConfig& dds) {
-  const TopicQos q = topic_qos(kind);
+  const TopicHistory q = topic_history(kind);
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   // KEEP_ALL writers block when full; give a slow reader time instead of failing the write.
   qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(5, 0);
@@ -301,7 +265,7 @@ void apply_writer_qos(fdds::DataWriterQos& qos, Topic kind, const DdsConfig& dds
 }
 
 void apply_reader_qos(fdds::DataReaderQos& qos, Topic kind, const DdsConfig& dds) {
-  const TopicQos q = topic_qos(kind);
+  const TopicHistory q = topic_history(kind);
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind =
       q.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
