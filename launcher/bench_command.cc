@@ -65,12 +65,17 @@ void bench_slot_floor(const Config& config, const SlotFloorBench& o) {
   std::cout << j.dump() << std::endl;
 }
 
+std::string bench_floor(const std::string& floor, int uavs) {
+  if (floor != "auto") return floor;
+  return uavs <= kMaxInProcessFloorUavs ? "process" : "none";
+}
+
 void bench_swarm(const Config& base, const SwarmBench& o) {
   namespace fs = std::filesystem;
   Config config = base;
   config.scenario.uavs.count = o.uavs;
   // The swarm, its floor and the round trip with this N's heartbeat period.
-  config.dds.heartbeat_ms = config.dds.heartbeat_period_ms(o.uavs);
+  config.dds = config.dds.of_swarm(o.uavs);
   config.scenario.uavs.start.assign(o.uavs, config.scenario.bs.position);
   config.waypoints.clear();
   config.scenario.episode_slots = o.slots;
@@ -100,10 +105,11 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
   // After the swarm: its N + 2 participants in this process would count in the launcher's peak RSS.
   // At hundreds of UAVs they may not get through (a slot with no answer for 5 s); the swarm's
   // figures stand without them.
+  const std::string floor_kind = bench_floor(o.floor, o.uavs);
   std::optional<SlotFloorResult> floor;
   std::string floor_error;
   try {
-    if (o.floor != "none") floor = floor_of(config, o.uavs, o.slots, o.floor == "processes");
+    if (floor_kind != "none") floor = floor_of(config, o.uavs, o.slots, floor_kind == "processes");
   } catch (const std::runtime_error& e) {
     floor_error = e.what();
     spdlog::warn("bench swarm: no floor to compare with: {}", floor_error);
@@ -138,7 +144,7 @@ void bench_swarm(const Config& base, const SwarmBench& o) {
       {"journal_bytes_per_slot", slots > 0 ? journal_bytes / slots : 0.0},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"slot_over_rtt", rtt.rtt_us_p50 > 0 ? p50 / rtt.rtt_us_p50 : 0.0},
-      {"floor", o.floor},
+      {"floor", floor_kind},
       {"floor_us_p50", or_null(floor_p50)},
       {"floor_over_rtt", or_null(rtt.rtt_us_p50 > 0 ? floor_p50 / rtt.rtt_us_p50 : 0.0)},
       {"slot_over_floor", or_null(floor_p50 > 0 ? p50 / floor_p50 : 0.0)},
@@ -228,8 +234,8 @@ void add_bench_swarm(CLI::App& bench, Commands& commands) {
   cmd->add_option("--floor", a->swarm.floor,
                   "the floor to compare with: process (bench slot-floor's N + 2 participants in "
                   "this process), processes (one process each, as the swarm), none (floor fields "
-                  "null; at N >= 128 a floor takes minutes)")
-      ->check(CLI::IsMember({"process", "processes", "none"}));
+                  "null), auto (process up to 64 UAVs, none above)")
+      ->check(CLI::IsMember({"auto", "process", "processes", "none"}));
   commands.add(cmd, [a] {
     bench_swarm(read_config(a->config), a->swarm);
     return 0;

@@ -34,9 +34,15 @@ struct SwarmBench {
   std::string policy = "hover";
   std::string out_dir;             // empty: a temporary directory, removed afterwards
   bool restart_on_failure = true;  // swarm --restart: with it, every role journals its events
-  std::string floor = "process";   // bench slot-floor for the same N: process, processes or none
+  std::string floor = "auto";      // bench slot-floor for the same N: process, processes or none
 };
 void bench_swarm(const Config& config, const SwarmBench& options);
+
+// The floor `bench swarm --floor F` compares N UAVs with: auto is process up to
+// kMaxInProcessFloorUavs, none above (N + 2 participants in one process do not get through a slot
+// on 2 cores at N = 256, and take minutes at 128); another F stays.
+constexpr int kMaxInProcessFloorUavs = 64;
+std::string bench_floor(const std::string& floor, int uavs);
 
 // `skyweave bench` on `app` with its subcommands dds-pingpong, slot-floor, swarm, train
 // (bench_train.h) and maddpg-update (bench_learn.h).
