@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "common/learn/serialize.h"
-#include "common/transport/topic_history.h"
 
 namespace skyweave {
 namespace {
@@ -55,17 +54,13 @@ class CapturePort final : public Port {
   std::vector<std::pair<Message, PublishOptions>> outputs_;
 };
 
-// The live port of an event: before the event's first output goes out, every event journaled so
-// far is written (the journal must hold what its outputs follow from); the outputs of a role that
-// saves its state are kept as well, for its snapshot.
-class JournalingPort final : public Port {
+// The live port of a role that saves its state: publishes, and keeps what the event published.
+class KeepingPort final : public Port {
  public:
-  JournalingPort(Port& real, JournalWriter& journal,
-                 std::vector<std::pair<Message, PublishOptions>>* kept)
-      : real_(real), journal_(journal), kept_(kept) {}
+  KeepingPort(Port& real, std::vector<std::pair<Message, PublishOptions>>& kept)
+      : real_(real), kept_(kept) {}
   void publish(const Message& m, const PublishOptions& options) override {
-    journal_.flush();
-    if (kept_) kept_->emplace_back(m, options);
+    kept_.emplace_back(m, options);
     real_.publish(m, options);
   }
   TimeNs now() const override { return real_.now(); }
@@ -73,8 +68,7 @@ class JournalingPort final : public Port {
 
  private:
   Port& real_;
-  JournalWriter& journal_;
-  std::vector<std::pair<Message, PublishOptions>>* kept_;
+  std::vector<std::pair<Message, PublishOptions>>& kept_;
 };
 
 template <class T>
@@ -211,19 +205,17 @@ void JournaledRole::start(Port& out) {
     return;
   }
   writer_->append(kStart, {});
-  appended(std::nullopt);
   handle(out, [&](Port& port) { role_.start(port); });
 }
 
 template <class Event>
 void JournaledRole::handle(Port& out, Event&& event) {
   if (!role_.saves_state()) {
-    JournalingPort port(out, *writer_, nullptr);
-    event(port);
+    event(out);
     return;
   }
   outputs_.clear();
-  JournalingPort keep(out, *writer_, &outputs_);
+  KeepingPort keep(out, outputs_);
   event(keep);
   after_event();
 }
@@ -281,7 +273,7 @@ void JournaledRole::replay(Port& out) {
   for (const auto& [m, options] : capture.outputs()) out.publish(m, options);
   // The next snapshot keeps these outputs too if it follows at once.
   outputs_ = capture.outputs();
-  JournalingPort keep(out, *writer_, &outputs_);
+  KeepingPort keep(out, outputs_);
   role_.after_replay(keep);
   summary.resent = outputs_.size();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -297,7 +289,6 @@ void JournaledRole::on_message(const Message& m, Port& out) {
     return;
   }
   writer_->append(kMessage, buffer_);
-  appended(topic_of(m));
   if (role_.saves_state()) {
     live_.push_back(hash);
     note_position(m);
@@ -307,23 +298,11 @@ void JournaledRole::on_message(const Message& m, Port& out) {
 
 void JournaledRole::on_deadline(TimeNs now, Port& out) {
   writer_->append(kDeadline, time_bytes(now));
-  appended(std::nullopt);
   handle(out, [&](Port& port) { role_.on_deadline(now, port); });
 }
 
 void JournaledRole::note_position(const Message& m) {
   if (const auto position = wire_position(m)) position_ = position;
-}
-
-void JournaledRole::appended(std::optional<Topic> topic) {
-  if (writer_->pending() == 1) unwritten_.fill(0);  // the file holds every event before this one
-  if (!topic) return;
-  // Each unwritten sample must still be in its writer's history for a restarted reader to get
-  // again: no more of one topic than its depth (a lockstep role publishes, and so writes, long
-  // before: a writer sends it at most one sample per slot).
-  if (++unwritten_[static_cast<std::size_t>(*topic)] >= topic_history(*topic).depth) {
-    writer_->flush();
-  }
 }
 
 void JournaledRole::after_event() {

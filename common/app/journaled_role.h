@@ -1,24 +1,17 @@
 // A role that survives the death of its process (docs/protocol.md "Crash survival"): every event
 // the role handles (its start, each message, each deadline) goes into a journal (common/io/
-// journal.h), and the journal is written before any output of the role goes out: the events that
-// led to an output are on file before anyone sees it. In between, events stay in memory and are
-// written together (in lockstep, the env's N actions and formation of a slot in one write(2)
-// before its observations go out, instead of one write each). A process started again on the same
-// journal rebuilds the role's exact state by replaying the journal into a fresh role (a role's
-// outputs depend only on the messages it received, port.h), then goes on live.
+// journal.h) before the role sees it. A process started again on the same journal rebuilds the
+// role's exact state by replaying the journal into a fresh role (a role's outputs depend only on
+// the messages it received, port.h), then goes on live.
 //
-// What a death loses, and why nothing is lost: the file always holds a prefix of the events, and
-// the events after it published nothing, so the dead process is indistinguishable from one that
-// died before receiving them. The replay publishes nothing, except the outputs of the last event
-// on file, which the dead process may have sent in part or not at all (it died while handling it,
-// or just after); their receivers drop what they already have (`duplicate`, `stale_slot`; the
-// collector, rows it already wrote). What the dead process received but never wrote, or never
-// received, its peers still hold: the topics a restarted role reads are transient local
-// (common/transport/topic_history.h), so its new readers get the last samples of every writer;
-// the ones already on file are dropped here unseen. So that the unwritten ones are among those,
-// no more samples of a topic stay unwritten than the topic's history depth. A role that works on a
-// thread of its own as well (port.h Role::set_wake) publishes, after the replay, what that thread
-// produced during it (Role::after_replay).
+// What the replay publishes: nothing, except the outputs of the last event journaled, which the
+// dead process may have sent in part or not at all (it died while handling it, or just after);
+// their receivers drop what they already have (`duplicate`, `stale_slot`; the collector, rows it
+// already wrote). What the dead process never received its peers still hold: the topics a
+// restarted role reads are transient local (common/transport/topic_history.h), so its new readers
+// get the last samples of every writer; the ones it had already journaled are dropped here
+// unseen. A role that works on a thread of its own as well (port.h Role::set_wake) publishes,
+// after the replay, what that thread produced during it (Role::after_replay).
 //
 // Snapshots: after an event that leaves a role able to write its whole state due to (port.h
 // Role::snapshot_due; the BS at its checkpoints), the journal starts over from one snapshot
@@ -28,7 +21,6 @@
 // stay bounded by the snapshot period instead of growing with the run.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -95,16 +87,14 @@ class JournaledRole final : public Role {
 
  private:
   void replay(Port& out);
-  // A live event: `event(port)` runs the role on a port that writes the journal before the first
-  // output; a role that saves its state keeps the outputs and may snapshot after it.
+  // A live event, journaled: `event(port)` runs the role; a role that saves its state keeps the
+  // event's outputs and may snapshot after it.
   template <class Event>
   void handle(Port& out, Event&& event);
   // What every live event ends with: the outputs kept for a snapshot, and the snapshot if due.
   void after_event();
   void write_snapshot();
   void note_position(const Message& m);
-  // After each append: writes the journal before a topic's unwritten samples reach its depth.
-  void appended(std::optional<Topic> topic);
 
   Role& role_;
   dds::MessageCodec codec_;
@@ -115,7 +105,6 @@ class JournaledRole final : public Role {
   std::unordered_set<std::uint64_t> journaled_;
   std::optional<ReplaySummary> replayed_;
   std::uint64_t dropped_ = 0;
-  std::array<int, kTopicCount> unwritten_{};  // samples of each topic appended since the last write
   // A role that saves its state: the outputs of the event being handled, and the wire position
   // of the last message journaled (for the snapshot record).
   std::vector<std::pair<Message, PublishOptions>> outputs_;

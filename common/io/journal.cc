@@ -1,8 +1,10 @@
 #include "common/io/journal.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -31,6 +33,10 @@ void put_u32(std::string& out, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xFFU));
 }
 
+void put_u32_at(char* out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out[k] = static_cast<char>((v >> (8 * k)) & 0xFFU);
+}
+
 std::uint32_t get_u32(const std::string& in, std::size_t at) {
   std::uint32_t v = 0;
   for (int k = 0; k < 4; ++k)
@@ -44,6 +50,28 @@ std::uint32_t record_crc(std::uint8_t kind, std::string_view payload) {
 }
 
 std::string errno_text() { return std::strerror(errno); }
+
+// The 1 MiB a writer maps of its file at a time: its pages count in the process's RSS once
+// written, and a new window costs three system calls (some 500 slots of the env's at N = 16).
+constexpr std::uint64_t kWindow = 1 << 20;
+
+void encode_record(std::string& out, std::uint8_t kind, std::string_view payload) {
+  put_u32(out, static_cast<std::uint32_t>(payload.size()));
+  put_u32(out, record_crc(kind, payload));
+  out.push_back(static_cast<char>(kind));
+  out.append(payload);
+}
+
+// What follows the complete records at `at`: nothing but zeros is a window no record reached;
+// else a torn record, counted up to the end it declares (the zeros after it were never written).
+std::uint64_t torn_after(const std::string& data, std::size_t at) {
+  const std::size_t rest = data.size() - at;
+  if (std::all_of(data.begin() + static_cast<std::ptrdiff_t>(at), data.end(),
+                  [](char c) { return c == 0; }))
+    return 0;
+  if (rest < kRecordHeader) return rest;
+  return std::min<std::uint64_t>(rest, kRecordHeader + std::uint64_t{get_u32(data, at)});
+}
 
 }  // namespace
 
@@ -80,62 +108,99 @@ JournalContents read_journal(const std::filesystem::path& file) {
     at += kRecordHeader + length;
   }
   out.valid_bytes = at;
-  out.torn_bytes = data.size() - at;
+  out.torn_bytes = torn_after(data, at);
   return out;
 }
 
 JournalWriter::JournalWriter(const std::filesystem::path& file) : name_(file.string()) {
   const JournalContents existing = read_journal(file);
-  fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // Read and write: a shared writable mapping needs both.
+  fd_ = ::open(name_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("journal " + name_ + ": " + errno_text());
-  if (existing.valid_bytes == 0) {
-    // Nothing usable, not even the header: start over.
-    if (::ftruncate(fd_, 0) != 0 ||
-        ::write(fd_, kHeader.data(), kHeader.size()) != static_cast<ssize_t>(kHeader.size())) {
-      const std::string error = errno_text();
-      ::close(fd_);
-      throw std::runtime_error("journal " + name_ + ": " + error);
+  // Nothing usable, not even the header: start over; else cut off the torn tail and the zeros.
+  written_ = existing.valid_bytes;
+  try {
+    if (::ftruncate(fd_, static_cast<off_t>(written_)) != 0) {
+      fail(written_ == 0 ? "cannot empty it" : "cannot cut off the torn tail");
     }
-    written_ = kHeader.size();
-  } else {
-    if (::ftruncate(fd_, static_cast<off_t>(existing.valid_bytes)) != 0) {
-      const std::string error = errno_text();
-      ::close(fd_);
-      throw std::runtime_error("journal " + name_ + ": cannot cut off the torn tail: " + error);
+    if (written_ == 0) {
+      reserve(kHeader.size());
+      std::memcpy(window_, kHeader.data(), kHeader.size());
+      written_ = kHeader.size();
     }
-    written_ = existing.valid_bytes;
+  } catch (...) {
+    unmap();
+    ::close(fd_);
+    throw;
   }
 }
 
 JournalWriter::~JournalWriter() {
-  try {
-    flush();
-  } catch (const std::runtime_error&) {
-  }
-  if (fd_ >= 0) ::close(fd_);
+  unmap();
+  // Only the records: a journal closed in order has no zeros after them (should the cut fail,
+  // a reader skips them).
+  [[maybe_unused]] const int cut = ::ftruncate(fd_, static_cast<off_t>(written_));
+  ::close(fd_);
 }
 
 void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
-  encode_record(pending_, kind, payload);
-  ++pending_records_;
+  if (payload.size() > 0xFFFFFFFFU) fail("record too large");
+  const std::size_t size = kRecordHeader + payload.size();
+  reserve(size);
+  char* at = window_ + (written_ - window_start_);
+  put_u32_at(at, static_cast<std::uint32_t>(payload.size()));
+  put_u32_at(at + 4, record_crc(kind, payload));
+  at[8] = static_cast<char>(kind);
+  if (!payload.empty()) std::memcpy(at + kRecordHeader, payload.data(), payload.size());
+  written_ += size;
 }
 
-void JournalWriter::flush() {
-  if (pending_.empty()) return;
-  write_all(fd_, pending_, name_);
-  written_ += pending_.size();
-  pending_.clear();
-  pending_records_ = 0;
+void JournalWriter::reserve(std::size_t bytes) {
+  if (window_ && written_ + bytes <= window_end_) return;
+  unmap();
+  const auto page = static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  const std::uint64_t start = written_ / page * page;
+  const std::uint64_t needed = written_ - start + bytes;
+  const std::uint64_t size = std::max(kWindow, (needed + page - 1) / page * page);
+  // Disk space now, or a write into the mapping would find none and die of SIGBUS.
+  if (const int error = ::posix_fallocate(fd_, static_cast<off_t>(start), static_cast<off_t>(size));
+      error != 0) {
+    errno = error;
+    fail("no room for " + std::to_string(size) + " bytes");
+  }
+  void* map =
+      ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, static_cast<off_t>(start));
+  if (map == MAP_FAILED) fail("mmap");
+  window_ = static_cast<char*>(map);
+  window_start_ = start;
+  window_end_ = start + size;
+}
+
+void JournalWriter::unmap() {
+  if (window_) ::munmap(window_, window_end_ - window_start_);
+  window_ = nullptr;
+  window_start_ = window_end_ = 0;
+}
+
+void JournalWriter::fail(const std::string& what) const {
+  throw std::runtime_error("journal " + name_ + ": " + what + ": " + errno_text());
 }
 
 void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
+  if (payload.size() > 0xFFFFFFFFU) fail("record too large");
   const std::string tmp = name_ + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("journal " + tmp + ": " + errno_text());
   std::string file(kHeader);
   encode_record(file, kind, payload);
   try {
-    write_all(fd, file, tmp);
+    std::size_t done = 0;
+    while (done < file.size()) {
+      const ssize_t n = ::write(fd, file.data() + done, file.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw std::runtime_error("journal " + tmp + ": write: " + errno_text());
+      done += static_cast<std::size_t>(n);
+    }
     if (::rename(tmp.c_str(), name_.c_str()) != 0) {
       throw std::runtime_error("journal " + tmp + ": rename over " + name_ + ": " + errno_text());
     }
@@ -144,32 +209,12 @@ void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
     ::unlink(tmp.c_str());
     throw;
   }
-  // The renamed file is the journal now; its descriptor appends to it.
+  // The renamed file is the journal now: records go on after its one record. The old file's
+  // zeros went with it.
+  unmap();
   ::close(fd_);
   fd_ = fd;
   written_ = file.size();
-  pending_.clear();
-  pending_records_ = 0;
-}
-
-void JournalWriter::encode_record(std::string& out, std::uint8_t kind,
-                                  std::string_view payload) const {
-  if (payload.size() > 0xFFFFFFFFU)
-    throw std::runtime_error("journal " + name_ + ": record too large");
-  put_u32(out, static_cast<std::uint32_t>(payload.size()));
-  put_u32(out, record_crc(kind, payload));
-  out.push_back(static_cast<char>(kind));
-  out.append(payload);
-}
-
-void JournalWriter::write_all(int fd, const std::string& bytes, const std::string& name) const {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("journal " + name + ": write: " + errno_text());
-    done += static_cast<std::size_t>(n);
-  }
 }
 
 }  // namespace skyweave

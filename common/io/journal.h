@@ -3,17 +3,18 @@
 // (docs/protocol.md "Crash survival").
 //
 // Layout: the 8 bytes "SKYJRNL1", then records of [u32 payload length][u32 CRC-32 of kind and
-// payload][u8 kind][payload], little-endian. append() keeps a record in memory; flush() writes
-// every record kept in one write(2) on an O_APPEND descriptor (a system call costs more than the
-// bytes it copies, and a role journals many events for each one whose outputs must not go out
-// before them). Once flush() returns, the records survive the death of the process (the page cache
-// is the kernel's), though not that of the machine (no fsync: a restart replays a crashed
-// process, not a crashed host); what a death loses is the records appended since the last flush.
-// A kill during a write leaves what came before whole and at most one torn record at the end;
-// opening the file finds it by its length or checksum and cuts it off, keeping every complete one.
-// A journal can also start over from one record that stands for everything before it (a role's
-// snapshot): the new file is written beside the old one and renamed over it, so a kill at any
-// point leaves one of the two, whole.
+// payload][u8 kind][payload], little-endian. append() copies a record into a shared mapping of
+// the file's end (a window of 1 MiB, or the record's size if larger, given disk space with
+// posix_fallocate before it is mapped): no system call per record, which on a virtual machine
+// costs more than the bytes it copies. The mapping's pages are the kernel's page cache, so once
+// append() returns the record survives the death of the process, though not that of the machine
+// (no fsync: a restart replays a crashed process, not a crashed host). A kill during an append
+// leaves the records before it whole and at most one torn record at the end, followed by the
+// zeros of the window not yet written; opening the file finds the torn record by its length or
+// checksum and cuts it off with the zeros, keeping every complete record. A writer that goes
+// away cuts the file to its records. A journal can also start over from one record that stands
+// for everything before it (a role's snapshot): the new file is written beside the old one and
+// renamed over it, so a kill at any point leaves one of the two, whole.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +33,9 @@ struct JournalRecord {
 struct JournalContents {
   std::vector<JournalRecord> records;  // every complete record, in order
   std::uint64_t valid_bytes = 0;       // the header and those records
-  std::uint64_t torn_bytes = 0;        // what followed them: a record cut short or corrupt
+  // What followed them: a record cut short or corrupt (its declared size at most), not counting
+  // zeros no record was written to (a killed writer's window).
+  std::uint64_t torn_bytes = 0;
 };
 
 // CRC-32 (IEEE 802.3, the one of zlib and PNG) of `bytes`, continuing from `crc`.
@@ -47,33 +50,32 @@ class JournalWriter {
   // Creates `file` with its header, or opens an existing journal and cuts off a torn tail (the
   // caller has read it first with read_journal). Throws std::runtime_error naming the file.
   explicit JournalWriter(const std::filesystem::path& file);
-  // Flushes what is kept (a failed write loses those records: a destructor does not throw).
+  // Unmaps and cuts the file to its records.
   ~JournalWriter();
   JournalWriter(const JournalWriter&) = delete;
   JournalWriter& operator=(const JournalWriter&) = delete;
 
-  // One record, kept until the next flush().
+  // One record, in the file once this returns. Throws std::runtime_error when the disk has no
+  // room for the next window (checked before it is mapped, so a full disk is an error, not a
+  // SIGBUS).
   void append(std::uint8_t kind, std::string_view payload);
-  // Writes the records kept, in one write(2). Throws std::runtime_error on a failed write (disk
-  // full).
-  void flush();
-  // The journal becomes the header and this one record, which stands for everything before it
-  // (the records kept are dropped unwritten): FILE.tmp, then renamed over FILE.
+  // The journal becomes the header and this one record: FILE.tmp, then renamed over FILE.
   void replace(std::uint8_t kind, std::string_view payload);
-  // Records appended and not yet flushed.
-  std::size_t pending() const { return pending_records_; }
-  // The journal's size once flushed: the header and every record appended.
-  std::uint64_t bytes_written() const { return written_ + pending_.size(); }
+  // The file's size once cut to its records: the header and the records appended.
+  std::uint64_t bytes_written() const { return written_; }
 
  private:
-  void encode_record(std::string& out, std::uint8_t kind, std::string_view payload) const;
-  void write_all(int fd, const std::string& bytes, const std::string& name) const;
+  // Maps a window from the page of the file's end that holds at least `bytes` more.
+  void reserve(std::size_t bytes);
+  void unmap();
+  [[noreturn]] void fail(const std::string& what) const;
 
   int fd_ = -1;
   std::string name_;
-  std::string pending_;  // the records kept, encoded; reused
-  std::size_t pending_records_ = 0;
-  std::uint64_t written_ = 0;  // the file's size
+  std::uint64_t written_ = 0;  // where the next record goes
+  char* window_ = nullptr;     // the mapping of [window_start_, window_end_) of the file
+  std::uint64_t window_start_ = 0;
+  std::uint64_t window_end_ = 0;
 };
 
 }  // namespace skyweave

@@ -1,6 +1,6 @@
 // How much of each topic its writers keep, and for whom (docs/protocol.md "QoS"): the part of a
 // topic's QoS that the protocol rests on, apart from the Fast DDS adapter that applies it
-// (dds/qos.cc), because crash survival counts on it too (common/app/journaled_role.h).
+// (dds/qos.cc): crash survival counts on it (common/app/journaled_role.h).
 #pragma once
 
 #include "common/transport/message.h"
@@ -15,8 +15,8 @@ struct TopicHistory {
 
 // Every topic a restartable role reads is transient local: the restarted process's new readers
 // get the last `depth` samples of every writer (per instance), among them the ones its
-// predecessor received but had not yet written to its journal. Metrics go to the launcher alone,
-// which is not restarted.
+// predecessor died before it journaled. Metrics go to the launcher alone, which is not
+// restarted.
 TopicHistory topic_history(Topic kind);
 
 }  // namespace skyweave

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "common/io/journal.h"
-#include "common/transport/topic_history.h"
 #include "tests/transport/recording_port.h"
 
 namespace skyweave {
@@ -53,65 +52,39 @@ class EveryThirdRole final : public Role {
   bool finished() const override { return false; }
 };
 
-// A port that, at each publish, counts the records the journal file holds then.
-class FileCountingPort final : public testing::RecordingPort {
+// Counts, whenever the role sees an event, the records the journal file holds then.
+class FileCountingRole final : public Role {
  public:
-  explicit FileCountingPort(fs::path file) : file_(std::move(file)) {}
-  void publish(const Message& m, const PublishOptions& options) override {
+  explicit FileCountingRole(fs::path file) : file_(std::move(file)) {}
+  std::string name() const override { return "file counting"; }
+  TopicSet subscriptions() const override { return topic_bit(Topic::kSlot); }
+  void start(Port&) override { on_file.push_back(read_journal(file_).records.size()); }
+  void on_message(const Message&, Port&) override {
     on_file.push_back(read_journal(file_).records.size());
-    RecordingPort::publish(m, options);
   }
+  bool finished() const override { return false; }
   std::vector<std::size_t> on_file;
 
  private:
   fs::path file_;
 };
 
-// The events behind an output are on file before it goes out, and the ones that published
-// nothing wait in memory: after slot starts 1..7, outputs at 3 and 6 found the start and 3 and 6
-// messages on file; after the role is gone, all 8 events are.
-TEST(JournaledRole, EventsAreWrittenBeforeTheFirstOutputThatFollowsThem) {
-  const fs::path file = fresh_journal("outputs");
-  EveryThirdRole role;
-  FileCountingPort port(file);
-  {
-    JournaledRole journaled(role, file);
-    journaled.start(port);
-    for (std::uint32_t k = 1; k <= 7; ++k) {
-      journaled.on_message(slot(k), port);
-      // Written at the outputs of slots 3 and 6 only.
-      EXPECT_EQ(read_journal(file).records.size(), k < 3 ? 0U : k < 6 ? 4U : 7U) << "slot " << k;
-    }
-  }
-  EXPECT_EQ(port.on_file, (std::vector<std::size_t>{4, 7}));
-  EXPECT_EQ(read_journal(file).records.size(), 8U);
-  fs::remove(file);
-}
-
-// A role that publishes nothing still has its samples of a topic written by the time their count
-// reaches the topic's history depth: more could not all come back to a restarted reader.
-TEST(JournaledRole, NoMoreSamplesOfATopicStayUnwrittenThanItsDepth) {
-  const fs::path file = fresh_journal("depth");
-  const int depth = topic_history(Topic::kSlot).depth;
-  ASSERT_GT(depth, 1);
-  PlainRole role;
+// Each event is in the file before the role sees it: the start finds 1 record, slot start k
+// finds k + 1, and the writer, still open, needs no flush for a reader to see them.
+TEST(JournaledRole, EveryEventIsOnFileBeforeTheRoleSeesIt) {
+  const fs::path file = fresh_journal("on_file");
+  FileCountingRole role(file);
   testing::RecordingPort port;
   JournaledRole journaled(role, file);
   journaled.start(port);
-  for (int k = 1; k <= 2 * depth + 1; ++k) {
-    journaled.on_message(slot(static_cast<std::uint32_t>(k)), port);
-    // The start and the first `depth` samples at the depth-th, the next `depth` at 2 x depth.
-    const std::size_t expected = k < depth ? 0 : k < 2 * depth ? 1 + depth : 1 + 2 * depth;
-    ASSERT_EQ(read_journal(file).records.size(), expected) << "sample " << k;
-  }
+  for (std::uint32_t k = 1; k <= 4; ++k) journaled.on_message(slot(k), port);
+  EXPECT_EQ(role.on_file, (std::vector<std::size_t>{1, 2, 3, 4, 5}));
   fs::remove(file);
 }
 
-// A process killed between outputs (here: it ends with _exit, no destructor runs) loses the events
-// since its last output and nothing before: the restarted role replays the start and slot starts
-// 1..6, and sends again the output of the last of them (slot 6's), not knowing of 7 and 8 (which
-// their writers' histories give back to a restarted reader).
-TEST(JournaledRole, ADeathLosesOnlyTheEventsAfterTheLastOutput) {
+// A process killed (here: it ends with _exit, no destructor runs) loses no event: the restarted
+// role replays the start and slot starts 1..9 and sends again the last event's output (slot 9's).
+TEST(JournaledRole, ADeathLosesNoEventAndTheLastOutputGoesOutAgain) {
   const fs::path file = fresh_journal("death");
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
@@ -120,8 +93,8 @@ TEST(JournaledRole, ADeathLosesOnlyTheEventsAfterTheLastOutput) {
     testing::RecordingPort port;
     JournaledRole journaled(role, file);
     journaled.start(port);
-    for (std::uint32_t k = 1; k <= 8; ++k) journaled.on_message(slot(k), port);
-    ::_exit(port.sent.size() == 2 ? 0 : 1);
+    for (std::uint32_t k = 1; k <= 9; ++k) journaled.on_message(slot(k), port);
+    ::_exit(port.sent.size() == 3 ? 0 : 1);
   }
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
@@ -133,10 +106,11 @@ TEST(JournaledRole, ADeathLosesOnlyTheEventsAfterTheLastOutput) {
   ASSERT_TRUE(journaled.restarting());
   journaled.start(port);
   ASSERT_TRUE(journaled.replayed());
-  EXPECT_EQ(journaled.replayed()->events, 7U);
+  EXPECT_EQ(journaled.replayed()->events, 10U);
+  EXPECT_EQ(journaled.replayed()->torn_bytes, 0U);  // the zeros after the records are not torn
   EXPECT_EQ(journaled.replayed()->resent, 1U);
   ASSERT_EQ(port.all<msg::SlotStart>().size(), 1U);
-  EXPECT_EQ(port.all<msg::SlotStart>()[0].slot(), 106U);
+  EXPECT_EQ(port.all<msg::SlotStart>()[0].slot(), 109U);
   fs::remove(file);
 }
 

@@ -1,11 +1,13 @@
 // The journal a restarted role replays: records read back as written, and a file cut anywhere in
 // its last record (what a kill during write(2) leaves) or with a corrupt last record loses that
-// record only, the writer cutting it off before appending; appended records reach the file at a
-// flush; a journal replaced by one record (a snapshot) holds that record and what follows it, and
-// a replacement cut short leaves the old one.
+// record only, the writer cutting it off before appending; a record is in the file once appended,
+// and the zeros of a writer's mapped window are not torn; a journal replaced by one record (a
+// snapshot) holds that record and what follows it, and a replacement cut short leaves the old one.
 #include "common/io/journal.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -66,30 +68,91 @@ TEST(Journal, RecordsReadBackAsWrittenWithTheirSize) {
   EXPECT_EQ(read_journal(file).records[3].payload, "more");
 }
 
-// Appended records reach the file at a flush (or when the writer goes), all of them, in order;
-// a replacement drops the ones not yet written, as its one record stands for them.
-TEST(Journal, AppendedRecordsReachTheFileAtTheNextFlush) {
-  const auto file = fresh("flushed.journal");
+// A record is in the file as soon as append() returns (a reader sees it while the writer is
+// open); until the writer goes, the file runs on in zeros to the end of its mapped window, which a
+// reader skips (not torn); then the file is cut to its records.
+TEST(Journal, ARecordIsInTheFileOnceAppendedAndTheWindowsZerosAreNotTorn) {
+  const auto file = fresh("appended.journal");
   {
     JournalWriter w(file);
     w.append(1, "a");
     w.append(2, "bb");
-    EXPECT_EQ(w.pending(), 2U);
-    EXPECT_EQ(std::filesystem::file_size(file), 8U);  // the header only
-    w.flush();
-    EXPECT_EQ(std::filesystem::file_size(file), 8U + (9 + 1) + (9 + 2));
-    w.append(3, "ccc");
-    w.append(4, "dddd");
-    w.replace(5, "s");
-    EXPECT_EQ(w.pending(), 0U);
-    EXPECT_EQ(w.bytes_written(), 8U + 9 + 1);
-    w.append(6, "after");
+    const JournalContents c = read_journal(file);
+    ASSERT_EQ(c.records.size(), 2U);
+    EXPECT_EQ(c.records[1].payload, "bb");
+    EXPECT_EQ(c.valid_bytes, 8U + (9 + 1) + (9 + 2));
+    EXPECT_EQ(c.torn_bytes, 0U);
+    EXPECT_EQ(std::filesystem::file_size(file), 1U << 20);  // the window
+  }
+  EXPECT_EQ(std::filesystem::file_size(file), 8U + (9 + 1) + (9 + 2));
+}
+
+// Records past the first window, and one larger than a window, land in order across windows.
+TEST(Journal, RecordsGoOnAcrossWindowsAndALargerOneGetsAWindowOfItsSize) {
+  const auto file = fresh("windows.journal");
+  const std::string big(3 << 20, '\x5a');  // 3 MiB: more than a window
+  {
+    JournalWriter w(file);
+    for (int k = 0; k < 2000; ++k) w.append(2, std::string(1000, static_cast<char>('a' + k % 26)));
+    w.append(3, big);
+    w.append(4, "after");
   }
   const JournalContents c = read_journal(file);
+  ASSERT_EQ(c.records.size(), 2002U);
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_EQ(c.records[k].payload, std::string(1000, static_cast<char>('a' + k % 26))) << k;
+  }
+  EXPECT_EQ(c.records[2000].payload, big);
+  EXPECT_EQ(c.records[2001].payload, "after");
+  EXPECT_EQ(c.valid_bytes, 8U + 2000 * (9 + 1000) + (9 + big.size()) + (9 + 5));
+  EXPECT_EQ(std::filesystem::file_size(file), c.valid_bytes);
+}
+
+// A writer killed (its process ends with _exit: no destructor) leaves its records and the zeros
+// of its window; the next writer cuts the zeros off and appends after the records.
+TEST(Journal, AKilledWritersZerosAreCutOffByTheNextWriter) {
+  const auto file = fresh("killed.journal");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    JournalWriter w(file);
+    w.append(1, "first");
+    w.append(2, "second");
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(std::filesystem::file_size(file), 1U << 20);
+  const JournalContents c = read_journal(file);
   ASSERT_EQ(c.records.size(), 2U);
-  EXPECT_EQ(c.records[0].kind, 5);
-  EXPECT_EQ(c.records[1].payload, "after");
-  EXPECT_EQ(c.valid_bytes, 8U + (9 + 1) + (9 + 5));
+  EXPECT_EQ(c.torn_bytes, 0U);
+  {
+    JournalWriter w(file);
+    w.append(3, "third");
+  }
+  const JournalContents again = read_journal(file);
+  ASSERT_EQ(again.records.size(), 3U);
+  EXPECT_EQ(again.records[2].payload, "third");
+  EXPECT_EQ(std::filesystem::file_size(file), 8U + (9 + 5) + (9 + 6) + (9 + 5));
+}
+
+// A record torn by a kill in a window: cut short, then the window's zeros. Counted torn up to the
+// size its header declares, not the zeros after it.
+TEST(Journal, ATornRecordInAWindowIsCountedToItsDeclaredSize) {
+  const auto file = fresh("torn_window.journal");
+  {
+    JournalWriter w(file);
+    w.append(1, "first");
+    w.append(2, "second record");
+  }
+  std::string bytes = bytes_of(file);
+  const std::size_t keep = bytes.size() - 5;  // the last 5 bytes of "second record" lost
+  bytes = bytes.substr(0, keep) + std::string(4096, '\0');
+  write_bytes(file, bytes);
+  const JournalContents c = read_journal(file);
+  ASSERT_EQ(c.records.size(), 1U);
+  EXPECT_EQ(c.torn_bytes, 9U + 13);
 }
 
 TEST(Journal, ATornLastRecordIsDroppedAtEveryCutAndTheRestKept) {
@@ -162,17 +225,13 @@ TEST(Journal, AReplacedJournalHoldsItsOneRecordAndWhatFollows) {
   w.replace(4, "snapshot");
   EXPECT_EQ(w.bytes_written(), 8U + 9 + 8);
   w.append(2, "m2");
-  // m2 waits for the next flush.
-  EXPECT_EQ(read_journal(file).records.size(), 1U);
-  EXPECT_EQ(w.pending(), 1U);
-  w.flush();
-  EXPECT_EQ(w.pending(), 0U);
   const JournalContents c = read_journal(file);
   ASSERT_EQ(c.records.size(), 2U);
   EXPECT_EQ(c.records[0].kind, 4);
   EXPECT_EQ(c.records[0].payload, "snapshot");
   EXPECT_EQ(c.records[1].payload, "m2");
-  EXPECT_EQ(c.valid_bytes, std::filesystem::file_size(file));
+  EXPECT_EQ(c.valid_bytes, 8U + (9 + 8) + (9 + 2));
+  EXPECT_EQ(c.torn_bytes, 0U);
   EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
 }
 
