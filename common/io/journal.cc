@@ -144,7 +144,7 @@ JournalWriter::~JournalWriter() {
 }
 
 void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
-  if (payload.size() > 0xFFFFFFFFU) fail("record too large");
+  check_size(payload);
   const std::size_t size = kRecordHeader + payload.size();
   reserve(size);
   char* at = window_ + (written_ - window_start_);
@@ -182,12 +182,19 @@ void JournalWriter::unmap() {
   window_start_ = window_end_ = 0;
 }
 
+void JournalWriter::check_size(std::string_view payload) const {
+  if (payload.size() > 0xFFFFFFFFU) {
+    throw std::runtime_error("journal " + name_ + ": a record of " +
+                             std::to_string(payload.size()) + " bytes is too large");
+  }
+}
+
 void JournalWriter::fail(const std::string& what) const {
   throw std::runtime_error("journal " + name_ + ": " + what + ": " + errno_text());
 }
 
 void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
-  if (payload.size() > 0xFFFFFFFFU) fail("record too large");
+  check_size(payload);
   const std::string tmp = name_ + ".tmp";
   const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("journal " + tmp + ": " + errno_text());

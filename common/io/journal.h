@@ -68,6 +68,9 @@ class JournalWriter {
   // Maps a window from the page of the file's end that holds at least `bytes` more.
   void reserve(std::size_t bytes);
   void unmap();
+  // A payload's length must fit the record's u32.
+  void check_size(std::string_view payload) const;
+  // Throws std::runtime_error naming the journal, `what` and errno.
   [[noreturn]] void fail(const std::string& what) const;
 
   int fd_ = -1;

@@ -1,6 +1,6 @@
-// How much of each topic its writers keep, and for whom (docs/protocol.md "QoS"): the part of a
-// topic's QoS that the protocol rests on, apart from the Fast DDS adapter that applies it
-// (dds/qos.cc): crash survival counts on it (common/app/journaled_role.h).
+// How much of each topic its writers keep, and for whom (docs/protocol.md "Topics", its QoS
+// column): the part of a topic's QoS that the protocol rests on, apart from the Fast DDS adapter
+// that applies it (dds/qos.cc); crash survival counts on it (common/app/journaled_role.h).
 #pragma once
 
 #include "common/transport/message.h"
