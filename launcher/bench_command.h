@@ -34,7 +34,7 @@ struct SwarmBench {
   std::string policy = "hover";
   std::string out_dir;             // empty: a temporary directory, removed afterwards
   bool restart_on_failure = true;  // swarm --restart: with it, every role journals its events
-  std::string floor = "auto";      // bench slot-floor for the same N: process, processes or none
+  std::string floor = "auto";  // bench slot-floor for the same N: auto, process, processes, none
 };
 void bench_swarm(const Config& config, const SwarmBench& options);
 

@@ -29,10 +29,6 @@ constexpr std::array<std::uint32_t, 256> crc_table() {
 }
 constexpr auto kCrcTable = crc_table();
 
-void put_u32(std::string& out, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xFFU));
-}
-
 void put_u32_at(char* out, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) out[k] = static_cast<char>((v >> (8 * k)) & 0xFFU);
 }
@@ -55,11 +51,12 @@ std::string errno_text() { return std::strerror(errno); }
 // written, and a new window costs three system calls (some 500 slots of the env's at N = 16).
 constexpr std::uint64_t kWindow = 1 << 20;
 
-void encode_record(std::string& out, std::uint8_t kind, std::string_view payload) {
-  put_u32(out, static_cast<std::uint32_t>(payload.size()));
-  put_u32(out, record_crc(kind, payload));
-  out.push_back(static_cast<char>(kind));
-  out.append(payload);
+// One record, [length][checksum][kind][payload], into the kRecordHeader + payload bytes at `out`.
+void encode_record_at(char* out, std::uint8_t kind, std::string_view payload) {
+  put_u32_at(out, static_cast<std::uint32_t>(payload.size()));
+  put_u32_at(out + 4, record_crc(kind, payload));
+  out[8] = static_cast<char>(kind);
+  if (!payload.empty()) std::memcpy(out + kRecordHeader, payload.data(), payload.size());
 }
 
 // What follows the complete records at `at`: nothing but zeros is a window no record reached;
@@ -147,11 +144,7 @@ void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
   check_size(payload);
   const std::size_t size = kRecordHeader + payload.size();
   reserve(size);
-  char* at = window_ + (written_ - window_start_);
-  put_u32_at(at, static_cast<std::uint32_t>(payload.size()));
-  put_u32_at(at + 4, record_crc(kind, payload));
-  at[8] = static_cast<char>(kind);
-  if (!payload.empty()) std::memcpy(at + kRecordHeader, payload.data(), payload.size());
+  encode_record_at(window_ + (written_ - window_start_), kind, payload);
   written_ += size;
 }
 
@@ -198,8 +191,9 @@ void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
   const std::string tmp = name_ + ".tmp";
   const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("journal " + tmp + ": " + errno_text());
-  std::string file(kHeader);
-  encode_record(file, kind, payload);
+  std::string file(kHeader.size() + kRecordHeader + payload.size(), '\0');
+  kHeader.copy(file.data(), kHeader.size());
+  encode_record_at(file.data() + kHeader.size(), kind, payload);
   try {
     std::size_t done = 0;
     while (done < file.size()) {
