@@ -47,6 +47,10 @@ struct DdsConfig {
   // heartbeat_ms 0 = auto (heartbeat_period_ms).
   double heartbeat_ms = 0.0;
   double nack_delay_ms = 0.0;
+  // How long a writer ignores a reader's request for a sample it has just sent. Fast DDS's 0
+  // costs a wake-up of the writer's timer thread per sample and reader (each sent sample restarts
+  // that timer, and a timer that had run out wakes the thread); 10 ms: at most 100 a second.
+  double nack_suppression_ms = 10.0;
   // The shared-memory segment of each participant, KiB, where its outgoing samples wait for their
   // readers; 0 = auto: Fast DDS's 512 KiB, except a training run's BS, whose segment holds two of
   // its policy broadcasts (a full segment drops a sample until the next heartbeat).

@@ -242,6 +242,20 @@ TEST(Config, AHeartbeatIsAutoOrAtLeastAMillisecond) {
             "config error: s.yaml:2: dds.heartbeat_ms: -1 is out of range (allowed: [0, 10000])");
 }
 
+TEST(Config, NackSuppressionIsTenMillisecondsUnlessSetWithinTenSeconds) {
+  EXPECT_EQ(parse_config("{}", "s.yaml").dds.nack_suppression_ms, 10.0);
+  EXPECT_EQ(parse_config("dds:\n  nack_suppression_ms: 0\n", "s.yaml").dds.nack_suppression_ms,
+            0.0);
+  EXPECT_EQ(parse_config("dds:\n  nack_suppression_ms: 2.5\n", "s.yaml").dds.nack_suppression_ms,
+            2.5);
+  EXPECT_EQ(error_of("dds:\n  nack_suppression_ms: -1\n"),
+            "config error: s.yaml:2: dds.nack_suppression_ms: -1 is out of range (allowed: [0, "
+            "10000])");
+  EXPECT_EQ(error_of("dds:\n  nack_suppression_ms: 10001\n"),
+            "config error: s.yaml:2: dds.nack_suppression_ms: 10001 is out of range (allowed: [0, "
+            "10000])");
+}
+
 // Auto: 100 ms up to 16 UAVs, then 100 ms per 16 UAVs (hand-worked: 20 -> 125, 256 -> 1600);
 // a period that was set stays whatever N.
 TEST(Config, TheAutoHeartbeatGrowsWithTheSwarmAboveSixteenUavs) {
@@ -687,6 +701,7 @@ TEST(Config, KeyDocsCoverEveryKey) {
                                          "dds.transport",
                                          "dds.heartbeat_ms",
                                          "dds.nack_delay_ms",
+                                         "dds.nack_suppression_ms",
                                          "dds.shm_segment_kb",
                                          "dds.udp_receive_buffer_kb",
                                          "dds.discovery",

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "common/transport/dds/qos.h"
 
@@ -261,6 +262,23 @@ TEST(EndpointQos, HeartbeatAndNackDelayComeFromTheConfig) {
   EXPECT_EQ(times.heartbeatPeriod.nanosec, 500'250'000u);
   EXPECT_EQ(times.nackResponseDelay.seconds, 0);
   EXPECT_EQ(times.nackResponseDelay.nanosec, 2'000'000u);
+}
+
+// dds.nack_suppression_ms becomes every writer's NACK suppression: 10 ms unless set (Fast DDS's
+// own default, 0, is what a set 0 asks for).
+TEST(EndpointQos, NackSuppressionComesFromTheConfigAndIsTenMillisecondsByDefault) {
+  for (const auto& [ms, seconds, nanosec] :
+       {std::tuple{-1.0, 0, 10'000'000u}, {0.0, 0, 0u}, {2500.5, 2, 500'500'000u}}) {
+    DdsConfig dds;
+    if (ms >= 0) dds.nack_suppression_ms = ms;
+    for (const Topic topic : {Topic::kObservation, Topic::kPolicy, Topic::kMetrics}) {
+      fdds::DataWriterQos writer;
+      dds::apply_writer_qos(writer, topic, dds);
+      const auto& d = writer.reliable_writer_qos().times.nackSupressionDuration;
+      EXPECT_EQ(d.seconds, seconds) << ms;
+      EXPECT_EQ(d.nanosec, nanosec) << ms;
+    }
+  }
 }
 
 // A period left at 0 (auto) by a participant told of no swarm is the smallest swarm's: 100 ms.

@@ -102,6 +102,7 @@ void apply_reliability_timing(fdds::DataWriterQos& qos, const DdsConfig& dds) {
   auto& times = qos.reliable_writer_qos().times;
   times.heartbeatPeriod = duration_of_ms(dds.heartbeat_period_ms(1));
   times.nackResponseDelay = duration_of_ms(dds.nack_delay_ms);
+  times.nackSupressionDuration = duration_of_ms(dds.nack_suppression_ms);
 }
 
 bool data_sharing_allowed(const DdsConfig& dds) {
