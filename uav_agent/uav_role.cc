@@ -54,6 +54,9 @@ bool UavRole::wants(const Message& m) const {
   auto mine = [&](int uav) { return uav == id_ || uav < 1 || uav > n_; };
   if (const auto* o = std::get_if<msg::Observation>(&m)) return mine(o->uav());
   if (const auto* p = std::get_if<msg::Policy>(&m)) return mine(p->uav());
+  // Its own proposal comes back from its own reader (same process, written while the role runs):
+  // queued, it would wake the role's thread once a slot for nothing.
+  if (const auto* p = std::get_if<msg::Proposal>(&m)) return p->uav() != id_;
   return true;
 }
 
@@ -262,7 +265,7 @@ void UavRole::on_policy(const msg::Policy& p, Port& out) {
 
 void UavRole::on_proposal(const msg::Proposal& p, Port& out) {
   if (const Rejection why = validate(p, rules_)) return rejects_.reject(*why);
-  if (p.uav() == id_) return;  // its own, delivered back (in-process)
+  if (p.uav() == id_) return;  // its own (wants() keeps it out of a transport that asks)
   // The slot being acted on, or the next one (a peer may see its observation first).
   const SlotId id{p.episode(), p.slot()};
   const SlotId acted = pending_ ? pending_->slot : last_.value_or(first_);

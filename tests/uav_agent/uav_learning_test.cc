@@ -290,6 +290,19 @@ TEST(UavLearning, BoMaddpgPeerProposalMayComeFirst) {
   EXPECT_EQ(port.all<msg::UavAction>().size(), 1U);
 }
 
+// A UAV's reader of proposals hears its own writer too; it wants only its peers' (and a malformed
+// id, so that it is rejected and counted), so its own never reaches the role's thread.
+TEST(UavLearning, AUavWantsItsPeersProposalsNotItsOwn) {
+  const Config c = config("bo_maddpg");
+  const UavRole uav(c, "r", 1, "hover", 1);
+  msg::Proposal p = peer_proposal(0);
+  EXPECT_TRUE(uav.wants(Message(p)));
+  p.uav(1);
+  EXPECT_FALSE(uav.wants(Message(p)));
+  p.uav(3);  // N = 2: no such UAV
+  EXPECT_TRUE(uav.wants(Message(p)));
+}
+
 TEST(UavLearning, PolicyOfTheWrongShapeIsNotLoaded) {
   const Config c = config("layered");
   UavRole uav(c, "r", 1, "hover", 1);
