@@ -57,7 +57,7 @@ double exp(double x) {
   const double k = std::floor(x * kInvLn2 + 0.5);
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;
   const double p = 1.0 + (r + r * r * horner(kExpTail, r));
-  return std::ldexp(p, static_cast<int>(k));
+  return times_pow2(p, static_cast<int>(k));
 }
 
 double expm1(double x) {

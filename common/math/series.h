@@ -3,7 +3,10 @@
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace skyweave::math {
 
@@ -27,6 +30,14 @@ constexpr std::array<double, Last - First + 1> inverse_factorials() {
     c[n - First] = 1.0 / factorial;
   }
   return c;
+}
+
+// p 2^k, as std::ldexp(p, k): one multiplication by 2^k built from its bits where 2^k is a normal
+// double (a product rounds once, as ldexp does), ldexp elsewhere. exp's last step, and glibc's
+// ldexp (scalbn behind a wrapper) cost as much as the rest of exp in the BO's acquisition.
+inline double times_pow2(double p, int k) {
+  if (k < -1022 || k > 1023) return std::ldexp(p, k);
+  return p * std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
 }
 
 }  // namespace skyweave::math

@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 
+#include "common/math/series.h"
 #include "common/util/rng.h"
 
 namespace skyweave::math {
@@ -35,6 +38,21 @@ double worst_ulps(const std::function<double(double)>& f,
     worst = std::max(worst, ulps(f(x), reference(x)));
   }
   return worst;
+}
+
+// exp's scaling by 2^k gives std::ldexp's bits for every k, also where the product is subnormal,
+// overflows, or 2^k itself is not a normal double.
+TEST(Elementary, TimesPow2IsLdexp) {
+  const double min_normal = std::numeric_limits<double>::min();
+  for (const double p : {1.0, 0.7071067811865476, 1.4142135623730951, std::nextafter(1.0, 0.0),
+                         std::nextafter(2.0, 0.0), -1.25, 0.0, min_normal, min_normal / 3.0,
+                         std::numeric_limits<double>::max(), kInf}) {
+    for (int k = -1100; k <= 1100; ++k) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(times_pow2(p, k)),
+                std::bit_cast<std::uint64_t>(std::ldexp(p, k)))
+          << p << " 2^" << k;
+    }
+  }
 }
 
 TEST(Elementary, ExpWithinOneUlp) {
