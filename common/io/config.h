@@ -47,10 +47,9 @@ struct DdsConfig {
   // heartbeat_ms 0 = auto (heartbeat_period_ms).
   double heartbeat_ms = 0.0;
   double nack_delay_ms = 0.0;
-  // How long a writer ignores a reader's request for a sample it has just sent. Fast DDS's 0
-  // costs a wake-up of the writer's timer thread per sample and reader (each sent sample restarts
-  // that timer, and a timer that had run out wakes the thread); 10 ms: at most 100 a second.
-  double nack_suppression_ms = 10.0;
+  // How long a writer ignores a reader's request for a sample it has just sent; 0 = auto
+  // (nack_suppression_period_ms).
+  double nack_suppression_ms = 0.0;
   // The shared-memory segment of each participant, KiB, where its outgoing samples wait for their
   // readers; 0 = auto: Fast DDS's 512 KiB, except a training run's BS, whose segment holds two of
   // its policy broadcasts (a full segment drops a sample until the next heartbeat).
@@ -90,9 +89,20 @@ struct DdsConfig {
   double heartbeat_period_ms(int uavs) const {
     return heartbeat_ms > 0 ? heartbeat_ms : 100.0 * std::max(1.0, uavs / 16.0);
   }
-  // This configuration with the auto period resolved for a swarm of `uavs` UAVs (a set one stays).
+  // The NACK suppression of a swarm of `uavs` UAVs: nack_suppression_ms, or for 0 (auto) a
+  // quarter of the heartbeat period. Each sample a writer sends restarts a timer per reader that
+  // ends the suppression, and a timer that had run out wakes the writer's timer thread: with
+  // Fast DDS's 0 that is a wake-up per sample and reader (half of a UAV's wake-ups). The price: a
+  // request that comes within it is ignored and the sample waits for the next heartbeat, so on
+  // average a loss is repaired some suppression later (docs/performance.md "What made it
+  // faster").
+  double nack_suppression_period_ms(int uavs) const {
+    return nack_suppression_ms > 0 ? nack_suppression_ms : heartbeat_period_ms(uavs) / 4.0;
+  }
+  // This configuration with the auto periods resolved for a swarm of `uavs` UAVs (set ones stay).
   DdsConfig of_swarm(int uavs) const {
     DdsConfig resolved = *this;
+    resolved.nack_suppression_ms = nack_suppression_period_ms(uavs);
     resolved.heartbeat_ms = heartbeat_period_ms(uavs);
     return resolved;
   }

@@ -321,9 +321,10 @@ std::vector<SchemaEntry> build_schema() {
              Range{.lo = 0.0, .hi = 10000.0},
              "how long a writer waits before it resends what a "
              "reader asked for again"),
-      number("dds.nack_suppression_ms", SKYWEAVE_FIELD(dds.nack_suppression_ms), "10", "ms",
+      number("dds.nack_suppression_ms", SKYWEAVE_FIELD(dds.nack_suppression_ms), "0", "ms",
              Range{.lo = 0.0, .hi = 10000.0},
-             "how long a writer ignores a reader's request for a sample it has just sent"),
+             "how long a writer ignores a reader's request for a sample it has just sent; 0 = "
+             "auto (a quarter of the heartbeat period)"),
       integer("dds.shm_segment_kb", SKYWEAVE_FIELD(dds.shm_segment_kb), "0", "KiB",
               Range::closed(0, 4194303),
               "each participant's shared-memory segment; 0 = auto (Fast DDS's 512 KiB, the BS of "

@@ -242,10 +242,20 @@ TEST(Config, AHeartbeatIsAutoOrAtLeastAMillisecond) {
             "config error: s.yaml:2: dds.heartbeat_ms: -1 is out of range (allowed: [0, 10000])");
 }
 
-TEST(Config, NackSuppressionIsTenMillisecondsUnlessSetWithinTenSeconds) {
-  EXPECT_EQ(parse_config("{}", "s.yaml").dds.nack_suppression_ms, 10.0);
-  EXPECT_EQ(parse_config("dds:\n  nack_suppression_ms: 0\n", "s.yaml").dds.nack_suppression_ms,
-            0.0);
+// Auto (0): a quarter of the heartbeat period in force (hand-worked: 25 ms up to 16 UAVs, 100 ms at
+// 64, 400 ms at 256, 2.5 ms beside a set 10 ms heartbeat); a set value stays whatever N.
+TEST(Config, NackSuppressionIsAutoOrSetWithinTenSeconds) {
+  DdsConfig dds = parse_config("{}", "s.yaml").dds;
+  EXPECT_EQ(dds.nack_suppression_ms, 0.0);
+  EXPECT_EQ(dds.nack_suppression_period_ms(3), 25.0);
+  EXPECT_EQ(dds.of_swarm(16).nack_suppression_ms, 25.0);
+  EXPECT_EQ(dds.of_swarm(64).nack_suppression_ms, 100.0);
+  EXPECT_EQ(dds.of_swarm(256).nack_suppression_ms, 400.0);
+  EXPECT_EQ(dds.nack_suppression_ms, 0.0);  // resolving makes a copy
+  dds.heartbeat_ms = 10;
+  EXPECT_EQ(dds.of_swarm(256).nack_suppression_ms, 2.5);
+  dds.nack_suppression_ms = 7;
+  EXPECT_EQ(dds.of_swarm(256).nack_suppression_ms, 7.0);
   EXPECT_EQ(parse_config("dds:\n  nack_suppression_ms: 2.5\n", "s.yaml").dds.nack_suppression_ms,
             2.5);
   EXPECT_EQ(error_of("dds:\n  nack_suppression_ms: -1\n"),

@@ -67,8 +67,10 @@ TEST_P(SwarmEqualsSim, LockstepCsvsAreByteIdentical) {
   const std::string ran_on = std::string(c.restart) == "never" ? c.transport : "udp";
   const std::string ran_with = read_file(dir / "swarm" / "config.yaml");
   EXPECT_NE(ran_with.find("  transport: " + ran_on + "\n"), std::string::npos) << ran_on;
-  // The heartbeat period every process used, auto resolved: 100 ms for up to 16 UAVs.
+  // The heartbeat period every process used, auto resolved: 100 ms for up to 16 UAVs, and the
+  // NACK suppression, a quarter of it.
   EXPECT_NE(ran_with.find("  heartbeat_ms: 100\n"), std::string::npos) << ran_with;
+  EXPECT_NE(ran_with.find("  nack_suppression_ms: 25\n"), std::string::npos) << ran_with;
   const auto summary = nlohmann::json::parse(read_file(dir / "swarm" / "summary.json"));
   EXPECT_EQ(summary["mode"], "swarm");
   EXPECT_GT(summary["topics"]["skyweave/action"]["messages"].get<long>(), 0);

@@ -264,16 +264,23 @@ TEST(EndpointQos, HeartbeatAndNackDelayComeFromTheConfig) {
   EXPECT_EQ(times.nackResponseDelay.nanosec, 2'000'000u);
 }
 
-// dds.nack_suppression_ms becomes every writer's NACK suppression: 10 ms unless set (Fast DDS's
-// own default, 0, is what a set 0 asks for).
-TEST(EndpointQos, NackSuppressionComesFromTheConfigAndIsTenMillisecondsByDefault) {
-  for (const auto& [ms, seconds, nanosec] :
-       {std::tuple{-1.0, 0, 10'000'000u}, {0.0, 0, 0u}, {2500.5, 2, 500'500'000u}}) {
-    DdsConfig dds;
-    if (ms >= 0) dds.nack_suppression_ms = ms;
+// dds.nack_suppression_ms becomes every writer's NACK suppression; auto (0) is a quarter of the
+// heartbeat: 25 ms of a participant told of no swarm, 100 ms of one resolved for 64 UAVs (whose
+// heartbeat is 400 ms), 250 ms beside a set heartbeat of 1 s.
+TEST(EndpointQos, NackSuppressionIsTheConfigsOrAQuarterOfTheHeartbeat) {
+  DdsConfig set;
+  set.nack_suppression_ms = 2500.5;
+  DdsConfig slow;
+  slow.heartbeat_ms = 1000;
+  for (const auto& [config, seconds, nanosec] : {std::tuple{DdsConfig{}, 0, 25'000'000u},
+                                                 {DdsConfig{}.of_swarm(64), 0, 100'000'000u},
+                                                 {slow, 0, 250'000'000u},
+                                                 {set, 2, 500'500'000u},
+                                                 {set.of_swarm(64), 2, 500'500'000u}}) {
+    const double ms = config.nack_suppression_ms;
     for (const Topic topic : {Topic::kObservation, Topic::kPolicy, Topic::kMetrics}) {
       fdds::DataWriterQos writer;
-      dds::apply_writer_qos(writer, topic, dds);
+      dds::apply_writer_qos(writer, topic, config);
       const auto& d = writer.reliable_writer_qos().times.nackSupressionDuration;
       EXPECT_EQ(d.seconds, seconds) << ms;
       EXPECT_EQ(d.nanosec, nanosec) << ms;

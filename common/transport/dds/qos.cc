@@ -96,13 +96,13 @@ eprosima::fastrtps::Duration_t duration_of_ms(double ms) {
 
 // Fast DDS's defaults (heartbeat 3 s, NACK response 5 ms) would stall a lockstep slot for 3 s
 // after one lost packet; on lossy links a shorter heartbeat finds a loss sooner. A heartbeat_ms
-// still 0 (auto) here comes from a participant told of no swarm (the ping-pong): the period of
-// the smallest one.
+// (or a NACK suppression) still 0 (auto) here comes from a participant told of no swarm (the
+// ping-pong): the period of the smallest one.
 void apply_reliability_timing(fdds::DataWriterQos& qos, const DdsConfig& dds) {
   auto& times = qos.reliable_writer_qos().times;
   times.heartbeatPeriod = duration_of_ms(dds.heartbeat_period_ms(1));
   times.nackResponseDelay = duration_of_ms(dds.nack_delay_ms);
-  times.nackSupressionDuration = duration_of_ms(dds.nack_suppression_ms);
+  times.nackSupressionDuration = duration_of_ms(dds.nack_suppression_period_ms(1));
 }
 
 bool data_sharing_allowed(const DdsConfig& dds) {

@@ -4,7 +4,8 @@
 // Per topic (all RELIABLE; heartbeat dds.heartbeat_ms, by default 100 ms up to 16 UAVs and
 // 100 ms x N / 16 above, and NACK response delay dds.nack_delay_ms, 0, because Fast DDS's 3 s
 // default heartbeat would stall a lockstep slot for 3 s after one lost packet; NACK suppression
-// dds.nack_suppression_ms, 10 ms, so that a sample sent seldom wakes the writer's timer thread):
+// dds.nack_suppression_ms, a quarter of the heartbeat, so that a sent sample seldom wakes the
+// writer's timer thread):
 //   slot                          TRANSIENT_LOCAL KEEP_LAST 16
 //   observation/proposal/action/  TRANSIENT_LOCAL KEEP_LAST 64 per instance (keyed by uav)
 //   status
