@@ -122,7 +122,7 @@ int run_role_process(int argc, char** argv, CLI::App& app, RoleProcessArgs& a,
   spdlog::info("{}: {}", role->name(), build_summary(who));
   TransportStats stats;
   // From here on a participant may exist: SIGTERM and SIGINT end the run in order.
-  TerminationSignal termination;
+  TerminationSignal termination(std::chrono::seconds(3), role->name());
   try {
     DdsOptions options;
     options.run_id = a.run_id;

@@ -32,6 +32,10 @@ volatile std::sig_atomic_t g_fallback_s = 3;
 std::atomic<long long> g_signal_at_ns{0};  // CLOCK_MONOTONIC, the steady clock's on Linux
 struct sigaction g_old_term {};
 struct sigaction g_old_int {};
+struct sigaction g_old_alrm {};
+// What SIGALRM writes before it kills: formatted beforehand, a handler may only write(2) it.
+char g_hung_line[256] = {};
+std::size_t g_hung_length = 0;
 
 extern "C" void on_termination(int sig) {
   if (g_signal != 0) {
@@ -47,6 +51,14 @@ extern "C" void on_termination(int sig) {
   g_signal_at_ns.store(now.tv_sec * 1000000000LL + now.tv_nsec);
   g_signal = sig;
   ::alarm(static_cast<unsigned>(g_fallback_s));
+}
+
+// The fallback: the process did not get to end() in time. It says so and dies of SIGALRM, so
+// that its exit status still says it hung.
+extern "C" void on_fallback(int sig) {
+  if (g_hung_length > 0) (void)!::write(STDERR_FILENO, g_hung_line, g_hung_length);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
 }
 
 std::vector<std::string> command_line(const std::filesystem::path& proc_entry) {
@@ -92,11 +104,15 @@ Clock::time_point signal_time() {
 
 }  // namespace
 
-TerminationSignal::TerminationSignal(std::chrono::seconds fallback) {
+TerminationSignal::TerminationSignal(std::chrono::seconds fallback, const std::string& who) {
   if (g_installed) throw std::logic_error("a TerminationSignal is already installed");
   g_installed = 1;
   g_signal = 0;
   g_fallback_s = static_cast<std::sig_atomic_t>(std::max<long long>(1, fallback.count()));
+  const std::string line = who + ": still running " + std::to_string(g_fallback_s) +
+                           " s after the signal to stop: it hung; killed by SIGALRM\n";
+  g_hung_length = std::min(line.size(), sizeof g_hung_line);
+  std::copy_n(line.begin(), g_hung_length, g_hung_line);
   struct sigaction action {};
   action.sa_handler = on_termination;
   ::sigemptyset(&action.sa_mask);
@@ -104,11 +120,16 @@ TerminationSignal::TerminationSignal(std::chrono::seconds fallback) {
   action.sa_flags = SA_RESTART;
   ::sigaction(SIGTERM, &action, &g_old_term);
   ::sigaction(SIGINT, &action, &g_old_int);
+  struct sigaction fallback_action {};
+  fallback_action.sa_handler = on_fallback;
+  ::sigemptyset(&fallback_action.sa_mask);
+  ::sigaction(SIGALRM, &fallback_action, &g_old_alrm);
 }
 
 TerminationSignal::~TerminationSignal() {
   ::sigaction(SIGTERM, &g_old_term, nullptr);
   ::sigaction(SIGINT, &g_old_int, nullptr);
+  ::sigaction(SIGALRM, &g_old_alrm, nullptr);
   g_installed = 0;
 }
 

@@ -6,7 +6,8 @@
 // left before the process dies of the signal it got, so that its exit status still says why.
 // A second SIGINT kills at once (a second SIGTERM does not: PR_SET_PDEATHSIG comes once per
 // thread of the dying launcher); SIGALRM `fallback` after the first signal kills a process that
-// hung before it could end.
+// hung before it could end, after a line on stderr that names it (`who`: its log says where it
+// stopped).
 #pragma once
 
 #include <chrono>
@@ -22,8 +23,10 @@ class TerminationSignal {
  public:
   // Installs the handlers of SIGTERM and SIGINT. A signal handler gets no context pointer, so the
   // flag is process-wide: one TerminationSignal at a time (std::logic_error otherwise).
-  explicit TerminationSignal(std::chrono::seconds fallback = std::chrono::seconds(3));
-  ~TerminationSignal();  // restores the previous handlers
+  // `who` names the process in the line written when SIGALRM kills it.
+  explicit TerminationSignal(std::chrono::seconds fallback = std::chrono::seconds(3),
+                             const std::string& who = "this process");
+  ~TerminationSignal();  // restores the previous handlers (of SIGALRM too)
   TerminationSignal(const TerminationSignal&) = delete;
   TerminationSignal& operator=(const TerminationSignal&) = delete;
 

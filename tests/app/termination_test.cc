@@ -68,14 +68,25 @@ TEST(TerminationSignal, ASecondSigintKillsAtOnce) {
 }
 
 TEST(TerminationSignal, AProcessThatHangsAfterTheSignalDiesOfSigalrm) {
-  const auto [status, lived] = in_child([] {
-    TerminationSignal termination(std::chrono::seconds(1));
+  int err[2];
+  ASSERT_EQ(::pipe(err), 0);
+  const auto [status, lived] = in_child([&] {
+    ::dup2(err[1], STDERR_FILENO);
+    TerminationSignal termination(std::chrono::seconds(1), "uav 7");
     ::raise(SIGTERM);
     for (;;) std::this_thread::sleep_for(10ms);  // never gets to end()
   });
+  ::close(err[1]);
+  std::string said;
+  char buffer[256];
+  for (ssize_t n; (n = ::read(err[0], buffer, sizeof buffer)) > 0;) said.append(buffer, n);
+  ::close(err[0]);
   EXPECT_TRUE(died_of(status, SIGALRM)) << "status " << status;
   EXPECT_GE(lived, 900ms);
   EXPECT_LT(lived, 3s);
+  // Its last words name it and say why it died.
+  EXPECT_EQ(said,
+            "uav 7: still running 1 s after the signal to stop: it hung; killed by SIGALRM\n");
 }
 
 TEST(TerminationSignal, OneAtATime) {

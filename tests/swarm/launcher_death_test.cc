@@ -144,10 +144,18 @@ TEST_P(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
   ::prctl(PR_SET_CHILD_SUBREAPER, 0);
   std::cout << "kill -9 of the launcher to nothing left: " << took_s << " s\n";
   EXPECT_EQ(statuses.size(), children.size()) << "a child outlived its launcher by 5 s";
+  bool orderly = true;
   for (const auto& [pid, status] : statuses) {
     // Died of the SIGTERM after an orderly end (SIGALRM: it hung; SIGKILL: it got no chance).
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
         << "child " << pid << " status " << status;
+    orderly = orderly && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+  }
+  if (!orderly) {
+    // Where each one stopped, before the resume appends to the logs.
+    for (const auto& log : fs::directory_iterator(run / "logs")) {
+      std::cout << log.path() << ":\n" << read_file(log.path());
+    }
   }
   EXPECT_TRUE(testing::role_processes_with("--run-id " + run_id + " ").empty());
   EXPECT_TRUE(files_left().empty()) << "left behind: " << files_left().front();
