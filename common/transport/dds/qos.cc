@@ -21,7 +21,7 @@
 #include "common/transport/dds/hub_discovery.h"
 #include "common/transport/dds/profiles.h"
 #include "common/transport/dds/static_discovery.h"
-#include "common/transport/dds/thread_id_cache.h"
+#include "common/transport/dds/syscall_shortcuts.h"
 #include "common/transport/topic_history.h"
 #include "common/transport/topology.h"
 #include "common/transport/writer_binding.h"
@@ -166,8 +166,8 @@ std::string participant_name(const std::string& profile_name, const std::string&
 void apply_participant_qos(fdds::DomainParticipantQos& qos, const DdsConfig& dds,
                            const ParticipantIdentity& who, const HubPeers* hubs,
                            const StaticPeers* told) {
-  // Links thread_id_cache.cc's syscall() into every program that makes a participant.
-  static_cast<void>(thread_ids_cached());
+  // Links syscall_shortcuts.cc into every program that makes a participant.
+  static_cast<void>(syscall_shortcuts_in_use());
   const std::string profile_name = qos.name().to_string();
   qos.name(participant_name(profile_name, who.run_id, who.self));
   if (told != nullptr) {
