@@ -45,8 +45,10 @@ void forget_tid_in_child() { t_tid = 0; }
 // The C library's declarations (unistd.h, sys/socket.h) give both C linkage.
 
 // Six arguments are read whatever the call passed, as the C library's own generic wrapper does: a
-// system call takes at most six and ignores those its number does not use.
-long syscall(long number, ...) noexcept {
+// system call takes at most six and ignores those its number does not use. Reading those not
+// passed reads the caller's stack where AddressSanitizer sees a redzone (a call with fewer than
+// six on x86-64 passes the sixth nowhere): that read is meant, so it is not instrumented.
+__attribute__((no_sanitize("address"))) long syscall(long number, ...) noexcept {
   va_list args;
   va_start(args, number);
   long a[6];
