@@ -47,8 +47,9 @@ std::uint32_t record_crc(std::uint8_t kind, std::string_view payload) {
 
 std::string errno_text() { return std::strerror(errno); }
 
-// The 1 MiB a writer maps of its file at a time: its pages count in the process's RSS once
-// written, and a new window costs three system calls (some 500 slots of the env's at N = 16).
+// The 1 MiB a writer maps of its file at a time: its pages count in the process's RSS from the
+// window's start (they are populated at once), and a new window costs four system calls (some
+// 500 slots of the env's at N = 16).
 constexpr std::uint64_t kWindow = 1 << 20;
 
 // One record, [length][checksum][kind][payload], into the kRecordHeader + payload bytes at `out`.
@@ -164,6 +165,9 @@ void JournalWriter::reserve(std::size_t bytes) {
   void* map =
       ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, static_cast<off_t>(start));
   if (map == MAP_FAILED) fail("mmap");
+  // The window's pages writable at once, in one call instead of a fault at each page's first
+  // record. A kernel without it (before Linux 5.14) says EINVAL: the pages then fault as written.
+  static_cast<void>(::madvise(map, size, MADV_POPULATE_WRITE));
   window_ = static_cast<char*>(map);
   window_start_ = start;
   window_end_ = start + size;
