@@ -147,9 +147,9 @@ TEST_P(LauncherDeath, NothingIsLeftWithin5sAndTheResumedRunEqualsSim) {
   bool orderly = true;
   for (const auto& [pid, status] : statuses) {
     // Died of the SIGTERM after an orderly end (SIGALRM: it hung; SIGKILL: it got no chance).
-    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
-        << "child " << pid << " status " << status;
-    orderly = orderly && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+    const bool by_sigterm = WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+    EXPECT_TRUE(by_sigterm) << "child " << pid << " status " << status;
+    orderly = orderly && by_sigterm;
   }
   if (!orderly) {
     // Where each one stopped, before the resume appends to the logs.
