@@ -61,4 +61,6 @@ skyweave_layer(stats DIRS stats)
 skyweave_layer(io DIRS io)
 # spdlog for fmt, which it brings along.
 target_link_libraries(skyweave_io PUBLIC yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
+# zlib for the journal's CRC-32.
+target_link_libraries(skyweave_io PRIVATE ZLIB::ZLIB)
 skyweave_layer(protocol DIRS protocol)

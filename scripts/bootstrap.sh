@@ -10,7 +10,7 @@ packages=(
   clang llvm libclang-rt-14-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libnlopt-cxx-dev libspdlog-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   python3 python3-matplotlib python3-yaml
 )
 

@@ -2,7 +2,9 @@
 
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/uio.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -17,17 +19,6 @@ namespace {
 
 constexpr std::string_view kHeader = "SKYJRNL1";
 constexpr std::size_t kRecordHeader = 9;  // length, checksum, kind
-
-constexpr std::array<std::uint32_t, 256> crc_table() {
-  std::array<std::uint32_t, 256> table{};
-  for (std::uint32_t n = 0; n < 256; ++n) {
-    std::uint32_t c = n;
-    for (int k = 0; k < 8; ++k) c = (c & 1U) ? 0xEDB88320U ^ (c >> 1) : c >> 1;
-    table[n] = c;
-  }
-  return table;
-}
-constexpr auto kCrcTable = crc_table();
 
 void put_u32_at(char* out, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) out[k] = static_cast<char>((v >> (8 * k)) & 0xFFU);
@@ -52,11 +43,23 @@ std::string errno_text() { return std::strerror(errno); }
 // 500 slots of the env's at N = 16).
 constexpr std::uint64_t kWindow = 1 << 20;
 
-// One record, [length][checksum][kind][payload], into the kRecordHeader + payload bytes at `out`.
-void encode_record_at(char* out, std::uint8_t kind, std::string_view payload) {
+// From this payload size on a record goes to the file in a system call of its own instead of
+// into the mapped window. A first write to a page of a shared file mapping costs this VM some
+// 5 us (1.2-1.9 ns a byte, populated or not), a pwrite 1.4 us and 0.23 ns a byte into the same page
+// cache: the two cost the same near 1 kB, and a 50 kB policy 85 us mapped against 12 written
+// (bench/journal_bench.cc).
+constexpr std::size_t kWrittenFrom = 1024;
+
+// A record's [length][checksum][kind].
+void encode_header_at(char* out, std::uint8_t kind, std::string_view payload) {
   put_u32_at(out, static_cast<std::uint32_t>(payload.size()));
   put_u32_at(out + 4, record_crc(kind, payload));
   out[8] = static_cast<char>(kind);
+}
+
+// One record, [length][checksum][kind][payload], into the kRecordHeader + payload bytes at `out`.
+void encode_record_at(char* out, std::uint8_t kind, std::string_view payload) {
+  encode_header_at(out, kind, payload);
   if (!payload.empty()) std::memcpy(out + kRecordHeader, payload.data(), payload.size());
 }
 
@@ -74,10 +77,10 @@ std::uint64_t torn_after(const std::string& data, std::size_t at) {
 }  // namespace
 
 std::uint32_t crc32(std::string_view bytes, std::uint32_t crc) {
-  crc = ~crc;
-  for (const char ch : bytes)
-    crc = kCrcTable[(crc ^ static_cast<unsigned char>(ch)) & 0xFFU] ^ (crc >> 8);
-  return ~crc;
+  // zlib answers a null buffer (an empty view's may be) with the initial value, not `crc`.
+  if (bytes.empty()) return crc;
+  return static_cast<std::uint32_t>(
+      ::crc32_z(crc, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
 }
 
 JournalContents read_journal(const std::filesystem::path& file) {
@@ -144,9 +147,37 @@ JournalWriter::~JournalWriter() {
 void JournalWriter::append(std::uint8_t kind, std::string_view payload) {
   check_size(payload);
   const std::size_t size = kRecordHeader + payload.size();
+  if (payload.size() >= kWrittenFrom) return write_at_end(kind, payload);
   reserve(size);
   encode_record_at(window_ + (written_ - window_start_), kind, payload);
   written_ += size;
+}
+
+void JournalWriter::write_at_end(std::uint8_t kind, std::string_view payload) {
+  // Header and payload in one pwritev at the records' end: into the page cache the window maps
+  // (the mapping sees it), or past the window, where the file grows and the next reserve() maps
+  // on from the record's end. A kill in the middle tears the record as a kill in a memcpy would.
+  char header[kRecordHeader];
+  encode_header_at(header, kind, payload);
+  std::array<iovec, 2> parts{iovec{header, kRecordHeader},
+                             iovec{const_cast<char*>(payload.data()), payload.size()}};
+  std::size_t first = 0;
+  std::uint64_t at = written_;
+  while (first < parts.size()) {
+    const ssize_t n = ::pwritev(fd_, parts.data() + first, static_cast<int>(parts.size() - first),
+                                static_cast<off_t>(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("cannot write a record of " + std::to_string(payload.size()) + " bytes");
+    at += static_cast<std::uint64_t>(n);
+    // A short write: on from where it stopped.
+    auto done = static_cast<std::size_t>(n);
+    while (first < parts.size() && done >= parts[first].iov_len) done -= parts[first++].iov_len;
+    if (first < parts.size()) {
+      parts[first].iov_base = static_cast<char*>(parts[first].iov_base) + done;
+      parts[first].iov_len -= done;
+    }
+  }
+  written_ = at;
 }
 
 void JournalWriter::reserve(std::size_t bytes) {

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <utility>
+#include <vector>
 
 namespace skyweave {
 namespace {
@@ -37,6 +39,28 @@ TEST(Crc32, MatchesTheStandardCheckValue) {
   EXPECT_EQ(crc32(""), 0U);
   // Continuing over a split gives the same as at once.
   EXPECT_EQ(crc32("56789", crc32("1234")), 0xCBF43926U);
+  // An empty piece (a record with no payload) leaves the running value as it is.
+  EXPECT_EQ(crc32(std::string_view{}, crc32("123456789")), 0xCBF43926U);
+}
+
+TEST(Crc32, AgreesWithTheBitwiseDefinitionOnAPolicySizedBuffer) {
+  // The definition, one bit at a time (reflected polynomial 0xEDB88320), over 50,001 bytes of a
+  // linear congruential sequence: a second method for the fast one.
+  std::string bytes(50001, '\0');
+  std::uint32_t x = 12345;
+  for (char& c : bytes) {
+    x = x * 1103515245U + 12345U;
+    c = static_cast<char>(x >> 24);
+  }
+  std::uint32_t crc = 0xFFFFFFFFU;
+  for (const char c : bytes) {
+    crc ^= static_cast<unsigned char>(c);
+    for (int k = 0; k < 8; ++k) crc = (crc & 1U) ? (crc >> 1) ^ 0xEDB88320U : crc >> 1;
+  }
+  EXPECT_EQ(crc32(bytes), ~crc);
+  EXPECT_EQ(
+      crc32(std::string_view(bytes).substr(777), crc32(std::string_view(bytes).substr(0, 777))),
+      ~crc);
 }
 
 TEST(Journal, RecordsReadBackAsWrittenWithTheirSize) {
@@ -87,8 +111,8 @@ TEST(Journal, ARecordIsInTheFileOnceAppendedAndTheWindowsZerosAreNotTorn) {
   EXPECT_EQ(std::filesystem::file_size(file), 8U + (9 + 1) + (9 + 2));
 }
 
-// Records past the first window, and one larger than a window, land in order across windows.
-TEST(Journal, RecordsGoOnAcrossWindowsAndALargerOneGetsAWindowOfItsSize) {
+// Records past the first window, and one larger than a window (written past it), land in order.
+TEST(Journal, RecordsGoOnAcrossWindowsAndALargerOneIsWrittenPastThem) {
   const auto file = fresh("windows.journal");
   const std::string big(3 << 20, '\x5a');  // 3 MiB: more than a window
   {
@@ -106,6 +130,41 @@ TEST(Journal, RecordsGoOnAcrossWindowsAndALargerOneGetsAWindowOfItsSize) {
   EXPECT_EQ(c.records[2001].payload, "after");
   EXPECT_EQ(c.valid_bytes, 8U + 2000 * (9 + 1000) + (9 + big.size()) + (9 + 5));
   EXPECT_EQ(std::filesystem::file_size(file), c.valid_bytes);
+}
+
+// Records of 1 kB or more are written, not mapped: inside the window (whose zeros then go on after
+// them), and past its end (the file grows, and the small records after them get a new window
+// from there). Every record reads back in order, with its kind, from the open file and the closed.
+TEST(Journal, WrittenAndMappedRecordsInterleaveInOrderInAndPastTheWindow) {
+  const auto file = fresh("mixed.journal");
+  std::vector<std::pair<std::uint8_t, std::string>> records;
+  for (int k = 0; k < 60; ++k) {
+    // 1023 bytes are mapped, 1024 and more written; 70,000 a few times fills a window's end.
+    const std::size_t size = k % 3 == 0 ? 1023 : k % 3 == 1 ? 1024 : 70000;
+    records.emplace_back(static_cast<std::uint8_t>(k + 1),
+                         std::string(size, static_cast<char>('a' + k % 26)));
+  }
+  std::uint64_t expected = 8;
+  for (const auto& r : records) expected += 9 + r.second.size();
+  auto check = [&](const JournalContents& c) {
+    ASSERT_EQ(c.records.size(), records.size());
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      EXPECT_EQ(c.records[k].kind, records[k].first) << k;
+      EXPECT_EQ(c.records[k].payload, records[k].second) << k;
+    }
+    EXPECT_EQ(c.valid_bytes, expected);
+    EXPECT_EQ(c.torn_bytes, 0U);
+  };
+  {
+    JournalWriter w(file);
+    for (const auto& [kind, payload] : records) w.append(kind, payload);
+    EXPECT_EQ(w.bytes_written(), expected);
+    check(read_journal(file));
+    // 60 records of 23,684 bytes on average, 1.4 MiB: the second window is open.
+    EXPECT_GT(std::filesystem::file_size(file), expected);
+  }
+  check(read_journal(file));
+  EXPECT_EQ(std::filesystem::file_size(file), expected);
 }
 
 // A writer killed (its process ends with _exit: no destructor) leaves its records and the zeros
