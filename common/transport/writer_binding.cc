@@ -66,18 +66,26 @@ WriterBinding::WriterBinding(std::string run_id, const std::vector<std::string>&
 bool WriterBinding::admit(const Message& m, const ParticipantKey& writer,
                           const std::optional<ParticipantClaim>& claim,
                           std::chrono::steady_clock::time_point now) {
+  return admit(
+      m, writer, [&] { return claim; }, now);
+}
+
+bool WriterBinding::admit(const Message& m, const ParticipantKey& writer, const ClaimOf& claim_of,
+                          std::chrono::steady_clock::time_point now) {
   const std::string role = writer_role(m);
   std::lock_guard lock(mutex_);
   auto holder = holders_.find(role);
+  if (holder != holders_.end() && holder->second.key == writer) {
+    holder->second.last_sample = now;
+    return true;
+  }
+  const std::optional<ParticipantClaim> claim = claim_of();
   const bool claims_role = claim && claim->run_id == run_id_ && claim->role == role;
   if (holder == holders_.end()) {
     if (claims_role && roles_.count(role)) {
       holders_.emplace(role, Holder{writer, now});
       return true;
     }
-  } else if (holder->second.key == writer) {
-    holder->second.last_sample = now;
-    return true;
   } else if (claims_role && claim->rejoin && holder->second.last_sample < claim->discovered) {
     // The holder has been silent since the rejoining process appeared: it is the one that died.
     holder->second = Holder{writer, now};

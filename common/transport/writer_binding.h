@@ -20,6 +20,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -61,6 +62,11 @@ class WriterBinding {
   // discovery data says (nullopt: none, or not discovered). Counts what it rejects.
   bool admit(const Message& m, const ParticipantKey& writer,
              const std::optional<ParticipantClaim>& claim,
+             std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now());
+  // The same, the claim asked of `claim_of` only when the writer does not already hold the role,
+  // as every sample after a role's first does: a listener thread then copies no claim.
+  using ClaimOf = std::function<std::optional<ParticipantClaim>()>;
+  bool admit(const Message& m, const ParticipantKey& writer, const ClaimOf& claim_of,
              std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now());
 
   // Foreign samples rejected, per topic.

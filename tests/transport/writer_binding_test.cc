@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <optional>
+#include <string>
 
 namespace skyweave {
 namespace {
@@ -100,6 +102,31 @@ TEST(WriterBinding, ARejoiningParticipantTakesOverOnlyFromASilentHolder) {
   EXPECT_FALSE(b.admit(action(1), key(1), claim("uav 1"), t0 + milliseconds(60)));
   EXPECT_TRUE(b.admit(action(1), key(4), claim("uav 1", true, later), t0 + milliseconds(70)));
   EXPECT_EQ(b.foreign()[kAction], 3u);
+}
+
+// The claim is asked for only while the writer does not hold the sample's role: for the first
+// sample of a role, and for another participant's in its name; not for the holder's next ones.
+TEST(WriterBinding, AsksForTheClaimOnlyUntilTheWriterHoldsTheRole) {
+  WriterBinding binding("r", kRoles, "env", key(1));
+  int asked = 0;
+  auto claim_of = [&](const std::string& role) {
+    return [&asked, role] {
+      ++asked;
+      return std::optional<ParticipantClaim>(claim(role));
+    };
+  };
+  const Clock::time_point t0{};
+  EXPECT_TRUE(binding.admit(action(1), key(3), claim_of("uav 1"), t0));
+  EXPECT_EQ(asked, 1);
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(binding.admit(action(1), key(3), claim_of("uav 1"), t0));
+  EXPECT_EQ(asked, 1);
+  // Another participant writing as UAV 1 (claiming it, no rejoin): asked, and foreign.
+  EXPECT_FALSE(binding.admit(action(1), key(4), claim_of("uav 1"), t0));
+  EXPECT_EQ(asked, 2);
+  EXPECT_EQ(binding.foreign()[kAction], 1U);
+  // A role not held yet: asked again.
+  EXPECT_TRUE(binding.admit(action(2), key(5), claim_of("uav 2"), t0));
+  EXPECT_EQ(asked, 3);
 }
 
 }  // namespace

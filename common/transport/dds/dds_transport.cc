@@ -210,7 +210,7 @@ class Runner {
             DdsSession::SampleFromHandler([this](Message&& m, const ParticipantKey& writer) {
               const InFlight in_flight(delivering_);
               if (gate_shut_.load()) return;
-              if (binding_.admit(m, writer, session_.claim_of(writer))) {
+              if (binding_.admit(m, writer, [&] { return session_.claim_of(writer); })) {
                 TopicTraffic& received = stats_[topic_of(m)];
                 received.messages_received.fetch_add(1, std::memory_order_relaxed);
                 received.bytes_received.fetch_add(session_.serialized_size(m),
