@@ -21,6 +21,24 @@ Message make_empty(std::size_t index) {
   return Message(std::in_place_index<I>);
 }
 
+// A payload over bytes it does not own, serialized into in place: the sample's bytes go straight
+// into the caller's buffer, without a payload of their own to allocate and copy from. Its `data`
+// is null again before the payload's destructor, which would free it.
+class BorrowedPayload {
+ public:
+  BorrowedPayload(char* bytes, std::uint32_t size) {
+    payload_.data = reinterpret_cast<eprosima::fastrtps::rtps::octet*>(bytes);
+    payload_.max_size = size;
+  }
+  ~BorrowedPayload() { payload_.data = nullptr; }
+  BorrowedPayload(const BorrowedPayload&) = delete;
+  BorrowedPayload& operator=(const BorrowedPayload&) = delete;
+  SerializedPayload_t* get() { return &payload_; }
+
+ private:
+  SerializedPayload_t payload_;
+};
+
 }  // namespace
 
 MessageCodec::MessageCodec() {
@@ -33,13 +51,17 @@ void MessageCodec::encode(const Message& m, std::string& out) const {
   auto& type = *types_[m.index()];
   void* data =
       std::visit([](const auto& s) { return const_cast<void*>(static_cast<const void*>(&s)); }, m);
-  SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
-  if (!type.serialize(data, &payload)) {
+  const std::uint32_t size = type.getSerializedSizeProvider(data)();
+  // Zeros first: CDR's alignment padding is skipped, not written, and a message's bytes must not
+  // depend on what the buffer held before (a redelivered sample is recognised by its hash).
+  out.assign(1 + std::size_t{size}, '\0');
+  out[0] = static_cast<char>(m.index());
+  BorrowedPayload payload(out.data() + 1, size);
+  if (!type.serialize(data, payload.get())) {
     throw std::runtime_error(std::string("codec: cannot serialize a ") + topic_name(topic_of(m)) +
                              " sample");
   }
-  out.assign(1, static_cast<char>(m.index()));
-  out.append(reinterpret_cast<const char*>(payload.data), payload.length);
+  out.resize(1 + std::size_t{payload.get()->length});
 }
 
 Message MessageCodec::decode(std::string_view bytes) const {
