@@ -44,10 +44,10 @@ std::string errno_text() { return std::strerror(errno); }
 constexpr std::uint64_t kWindow = 1 << 20;
 
 // From this payload size on a record goes to the file in a system call of its own instead of
-// into the mapped window. A first write to a page of a shared file mapping costs this VM some
-// 5 us (1.2-1.9 ns a byte, populated or not), a pwrite 1.4 us and 0.23 ns a byte into the same page
-// cache: the two cost the same near 1 kB, and a 50 kB policy 85 us mapped against 12 written
-// (bench/journal_bench.cc).
+// into the mapped window. The first touch of each page of a new mapping costs this VM some 4-5 us
+// whether the page was populated or not (the hypervisor maps it then): 1.2-1.9 ns a byte copied,
+// where a pwrite into the same page cache costs 1.4 us and 0.23 ns a byte. The two cost the same
+// near 1 kB; a 50 kB policy took 85 us mapped, 12 written (bench/journal_bench.cc).
 constexpr std::size_t kWrittenFrom = 1024;
 
 // A record's [length][checksum][kind].

@@ -4,18 +4,18 @@
 //
 // Layout: the 8 bytes "SKYJRNL1", then records of [u32 payload length][u32 CRC-32 of kind and
 // payload][u8 kind][payload], little-endian. append() copies a record into a shared mapping of
-// the file's end (a window of 1 MiB, given disk space with posix_fallocate before it is
-// mapped): no system call per record, which on a virtual machine
-// costs more than the bytes it copies. A record of 1 kB or more goes to the file's end in one
-// pwritev instead, where the first write to each mapped page would cost more than the call. Both
-// land in the kernel's page cache, so once append() returns the record survives the death of the
-// process, though not that of the machine (no fsync: a restart replays a crashed process, not a
-// crashed host). A kill during an append leaves the records before it whole and at most one torn
-// record at the end, followed by the zeros of the window not yet written; opening the file finds
-// the torn record by its length or checksum and cuts it off with the zeros, keeping every complete
-// record. A writer that goes away cuts the file to its records. A journal can also start over from
-// one record that stands for everything before it (a role's snapshot): the new file is written
-// beside the old one and renamed over it, so a kill at any point leaves one of the two, whole.
+// the file's end (a window of 1 MiB, given disk space with posix_fallocate before it is mapped):
+// no system call per record, which on a virtual machine costs more than the bytes it copies. A
+// record of 1 kB or more goes to the file's end in one pwritev instead, where the first touch of
+// each new mapped page would cost more than the call. Both land in the kernel's page cache, so
+// once append() returns the record survives the death of the process, though not that of the
+// machine (no fsync: a restart replays a crashed process, not a crashed host). A kill during an
+// append leaves the records before it whole and at most one torn record at the end, followed by the
+// zeros of the window not yet written; opening the file finds the torn record by its length or
+// checksum and cuts it off with the zeros, keeping every complete record. A writer that goes away
+// cuts the file to its records. A journal can also start over from one record that stands for
+// everything before it (a role's snapshot): the new file is written beside the old one and renamed
+// over it, so a kill at any point leaves one of the two, whole.
 #pragma once
 
 #include <cstdint>

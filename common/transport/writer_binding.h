@@ -63,8 +63,9 @@ class WriterBinding {
   bool admit(const Message& m, const ParticipantKey& writer,
              const std::optional<ParticipantClaim>& claim,
              std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now());
-  // The same, the claim asked of `claim_of` only when the writer does not already hold the role,
-  // as every sample after a role's first does: a listener thread then copies no claim.
+  // The same, the claim asked of `claim_of` (under the binding's lock) only when the writer does
+  // not already hold the role, as every sample after a role's first does: a listener thread then
+  // copies no claim.
   using ClaimOf = std::function<std::optional<ParticipantClaim>()>;
   bool admit(const Message& m, const ParticipantKey& writer, const ClaimOf& claim_of,
              std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now());
