@@ -13,12 +13,19 @@
 namespace skyweave::dds {
 namespace {
 
-TEST(MessageCodec, RoundTripsASample) {
-  const MessageCodec codec;
+// Run "r", episode 2, slot 7: a run_id of one character leaves two bytes of alignment padding
+// before the episode.
+msg::SlotStart slot_start() {
   msg::SlotStart s;
   s.run_id() = "r";
   s.episode(2);
   s.slot(7);
+  return s;
+}
+
+TEST(MessageCodec, RoundTripsASample) {
+  const MessageCodec codec;
+  const msg::SlotStart s = slot_start();
   std::string bytes;
   codec.encode(Message(s), bytes);
   const Message back = codec.decode(bytes);
@@ -28,14 +35,11 @@ TEST(MessageCodec, RoundTripsASample) {
 }
 
 // The bytes are the topic and what the type support serializes into a payload of its own (zeroed
-// by its allocation), whatever the buffer held before: a run_id of one character leaves two
-// bytes of alignment padding before the episode, which must not keep an earlier sample's bytes.
+// by its allocation), whatever the buffer held before: the padding after the run_id must not keep
+// an earlier sample's bytes.
 TEST(MessageCodec, BytesAreTheTypeSupportsWhateverTheBufferHeld) {
   const MessageCodec codec;
-  msg::SlotStart s;
-  s.run_id() = "r";
-  s.episode(2);
-  s.slot(7);
+  msg::SlotStart s = slot_start();
   std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type(make_type(Topic::kSlot));
   eprosima::fastrtps::rtps::SerializedPayload_t own(type->getSerializedSizeProvider(&s)());
   ASSERT_TRUE(type->serialize(&s, &own));
