@@ -63,6 +63,29 @@ void encode_record_at(char* out, std::uint8_t kind, std::string_view payload) {
   if (!payload.empty()) std::memcpy(out + kRecordHeader, payload.data(), payload.size());
 }
 
+// Every byte of `parts`, in order, to `fd` from offset `at`: a short write goes on from where it
+// stopped. False (errno set) on an error.
+template <std::size_t N>
+bool write_all_at(int fd, std::array<iovec, N> parts, std::uint64_t at) {
+  std::size_t first = 0;
+  while (first < N) {
+    const ssize_t n =
+        ::pwritev(fd, parts.data() + first, static_cast<int>(N - first), static_cast<off_t>(at));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    at += static_cast<std::uint64_t>(n);
+    auto done = static_cast<std::size_t>(n);
+    while (first < N && done >= parts[first].iov_len) done -= parts[first++].iov_len;
+    if (first < N) {
+      parts[first].iov_base = static_cast<char*>(parts[first].iov_base) + done;
+      parts[first].iov_len -= done;
+    }
+  }
+  return true;
+}
+
+iovec part(std::string_view bytes) { return {const_cast<char*>(bytes.data()), bytes.size()}; }
+
 // What follows the complete records at `at`: nothing but zeros is a window no record reached;
 // else a torn record, counted up to the end it declares (the zeros after it were never written).
 std::uint64_t torn_after(const std::string& data, std::size_t at) {
@@ -159,25 +182,10 @@ void JournalWriter::write_at_end(std::uint8_t kind, std::string_view payload) {
   // on from the record's end. A kill in the middle tears the record as a kill in a memcpy would.
   char header[kRecordHeader];
   encode_header_at(header, kind, payload);
-  std::array<iovec, 2> parts{iovec{header, kRecordHeader},
-                             iovec{const_cast<char*>(payload.data()), payload.size()}};
-  std::size_t first = 0;
-  std::uint64_t at = written_;
-  while (first < parts.size()) {
-    const ssize_t n = ::pwritev(fd_, parts.data() + first, static_cast<int>(parts.size() - first),
-                                static_cast<off_t>(at));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail("cannot write a record of " + std::to_string(payload.size()) + " bytes");
-    at += static_cast<std::uint64_t>(n);
-    // A short write: on from where it stopped.
-    auto done = static_cast<std::size_t>(n);
-    while (first < parts.size() && done >= parts[first].iov_len) done -= parts[first++].iov_len;
-    if (first < parts.size()) {
-      parts[first].iov_base = static_cast<char*>(parts[first].iov_base) + done;
-      parts[first].iov_len -= done;
-    }
+  if (!write_all_at(fd_, std::array{part({header, kRecordHeader}), part(payload)}, written_)) {
+    fail("cannot write a record of " + std::to_string(payload.size()) + " bytes");
   }
-  written_ = at;
+  written_ += kRecordHeader + payload.size();
 }
 
 void JournalWriter::reserve(std::size_t bytes) {
@@ -185,8 +193,10 @@ void JournalWriter::reserve(std::size_t bytes) {
   unmap();
   const auto page = static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
   const std::uint64_t start = written_ / page * page;
-  const std::uint64_t needed = written_ - start + bytes;
-  const std::uint64_t size = std::max(kWindow, (needed + page - 1) / page * page);
+  // Only records under kWrittenFrom are mapped: one fits a window from its page (pages of up to
+  // 64 KiB).
+  static_assert(kWrittenFrom + kRecordHeader + (64 << 10) <= kWindow);
+  const std::uint64_t size = kWindow;
   // Disk space now, or a write into the mapping would find none and die of SIGBUS.
   if (const int error = ::posix_fallocate(fd_, static_cast<off_t>(start), static_cast<off_t>(size));
       error != 0) {
@@ -226,16 +236,13 @@ void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
   const std::string tmp = name_ + ".tmp";
   const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("journal " + tmp + ": " + errno_text());
-  std::string file(kHeader.size() + kRecordHeader + payload.size(), '\0');
-  kHeader.copy(file.data(), kHeader.size());
-  encode_record_at(file.data() + kHeader.size(), kind, payload);
+  char header[kRecordHeader];
+  encode_header_at(header, kind, payload);
   try {
-    std::size_t done = 0;
-    while (done < file.size()) {
-      const ssize_t n = ::write(fd, file.data() + done, file.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw std::runtime_error("journal " + tmp + ": write: " + errno_text());
-      done += static_cast<std::size_t>(n);
+    // The payload from where it is: a snapshot of megabytes is not copied into a file image first.
+    if (!write_all_at(fd, std::array{part(kHeader), part({header, kRecordHeader}), part(payload)},
+                      0)) {
+      throw std::runtime_error("journal " + tmp + ": write: " + errno_text());
     }
     if (::rename(tmp.c_str(), name_.c_str()) != 0) {
       throw std::runtime_error("journal " + tmp + ": rename over " + name_ + ": " + errno_text());
@@ -250,7 +257,7 @@ void JournalWriter::replace(std::uint8_t kind, std::string_view payload) {
   unmap();
   ::close(fd_);
   fd_ = fd;
-  written_ = file.size();
+  written_ = kHeader.size() + kRecordHeader + payload.size();
 }
 
 }  // namespace skyweave
