@@ -126,8 +126,8 @@ void BsRole::maybe_finish(Port& out) {
     add_counter(final, "transitions_skipped", trainer_->skipped());
     add_counter(final, "training_thread", training_->background() ? 1 : 0);
   }
-  add_sample(final, "report_age_ms", report_age_ms_);
-  add_sample(final, "report_age_slots", report_age_slots_);
+  add_sample(final, "report_age_ms", report_age_ms_.values());
+  add_sample(final, "report_age_slots", report_age_slots_.values());
   add_traffic(final, out.traffic());
   out.publish(final);
   finished_ = true;
@@ -236,8 +236,8 @@ void BsRole::decide(SlotId id, Port& out) {
     const Report& r = view_[i];
     if (r.present && r.slot.episode == id.episode) {
       status[i] = r.status;
-      report_age_ms_.push_back(static_cast<double>(out.now() - r.sent_ns) / 1e6);
-      report_age_slots_.push_back(static_cast<double>(id.slot - r.slot.slot));
+      report_age_ms_.add(static_cast<double>(out.now() - r.sent_ns) / 1e6);
+      report_age_slots_.add(static_cast<double>(id.slot - r.slot.slot));
       stale = stale || r.slot < id;
     } else {
       // No report of this episode yet: the BS knows only the scenario's start.

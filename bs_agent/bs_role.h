@@ -33,6 +33,7 @@
 #include "common/protocol/gate.h"
 #include "common/protocol/validate.h"
 #include "common/transport/port.h"
+#include "common/util/reservoir.h"
 
 namespace skyweave {
 
@@ -102,8 +103,9 @@ class BsRole final : public Role {
   SlotId first_{};                 // the run's first slot (a resumed run starts later)
   std::optional<SlotId> current_;  // realtime: the slot the env announced last
   TimeNs slot_start_ns_ = 0;
-  std::vector<double> report_age_ms_;
-  std::vector<double> report_age_slots_;
+  // Of every report formed on; the same seed keeps the same reports' two ages.
+  Reservoir report_age_ms_{kFigureSample, 2};
+  Reservoir report_age_slots_{kFigureSample, 2};
   std::uint64_t stale_formations_ = 0;
   RejectCounter rejects_;
   std::optional<Trainer> trainer_;

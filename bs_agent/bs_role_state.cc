@@ -3,15 +3,17 @@
 // and trains exactly as the one saved). What its construction fixes (configuration, run id,
 // episodes, sink) is not in it: the restarted process builds the role the same way first.
 //
-// Layout: u32 format (1); the formation in force (uav count, per UAV u32 next hop and u32
+// Layout: u32 format (2); the formation in force (uav count, per UAV u32 next hop and u32
 // channels, u64 version, cost and balance as double arrays, u32 changed); the view (per UAV a
 // report); the lockstep candidates (u64 count, each a slot and per UAV u32 present + report);
-// decided, first, current (u32 present + slot); slot_start_ns; report ages (double arrays);
+// decided, first, current (u32 present + slot); slot_start_ns; the two report ages' samples (each
+// the kept values as a double array, u64 seen, the generator's four u64);
 // formations on stale reports; rejections (u64 count, each reason and u64 count); u32 run ended,
 // u32 finished; the trainer's state (trainer.h) as a byte string.
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "bs_agent/bs_role.h"
 #include "common/learn/serialize.h"
@@ -19,7 +21,7 @@
 namespace skyweave {
 namespace {
 
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;
 const char* const kWhat = "BS snapshot";
 
 using learn::ByteReader;
@@ -81,6 +83,25 @@ FormationDecision get_decision(ByteReader& r, int uavs) {
   return d;
 }
 
+void put_reservoir(ByteWriter& w, const Reservoir& sample) {
+  const Reservoir::State s = sample.state();
+  w.put_doubles(s.values);
+  w.put_u64(s.seen);
+  for (const std::uint64_t word : s.rng) w.put_u64(word);
+}
+
+void get_reservoir(ByteReader& r, Reservoir& sample) {
+  Reservoir::State s;
+  s.values = r.get_doubles();
+  s.seen = r.get_u64();
+  for (std::uint64_t& word : s.rng) word = r.get_u64();
+  try {
+    sample.restore(std::move(s));
+  } catch (const std::invalid_argument& e) {
+    r.fail(std::string("a report age's ") + e.what());
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> BsRole::save_state() const {
@@ -116,8 +137,8 @@ std::vector<std::uint8_t> BsRole::save_state() const {
   put_slot(w, first_);
   put_optional_slot(w, current_);
   put_i64(w, slot_start_ns_);
-  w.put_doubles(report_age_ms_);
-  w.put_doubles(report_age_slots_);
+  put_reservoir(w, report_age_ms_);
+  put_reservoir(w, report_age_slots_);
   w.put_u64(stale_formations_);
   w.put_u64(rejects_.counts().size());
   for (const auto& [reason, n] : rejects_.counts()) {
@@ -175,8 +196,8 @@ void BsRole::restore_state(std::span<const std::uint8_t> state) {
   first_ = get_slot(r);
   current_ = get_optional_slot(r);
   slot_start_ns_ = get_i64(r);
-  report_age_ms_ = r.get_doubles();
-  report_age_slots_ = r.get_doubles();
+  get_reservoir(r, report_age_ms_);
+  get_reservoir(r, report_age_slots_);
   stale_formations_ = r.get_u64();
   rejects_ = RejectCounter{};
   const std::uint64_t reasons = r.get_u64();

@@ -176,7 +176,7 @@ void EnvRole::step(Port& out) {
   record_slot(env_.state(), changed, stats_);
 
   add_slot_rows(id, sources);
-  slot_latency_us_.push_back(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
+  slot_latency_us_.add(static_cast<double>(out.now() - slot_start_ns_) / 1e3);
   if (!env_.episode_over()) {
     // The next slot first: the rows go to the launcher only, off the slot's critical path (they
     // still leave in slot order on the one metrics writer).
@@ -238,8 +238,8 @@ void EnvRole::publish_rows(Port& out) {
 
 void EnvRole::end_run(Port& out) {
   msg::Metrics final = final_metrics(run_id_, "env", rejects_);
-  add_sample(final, "slot_latency_us", slot_latency_us_);
-  add_counter(final, "slots_stepped", slot_latency_us_.size());  // evaluation slots included
+  add_sample(final, "slot_latency_us", slot_latency_us_.values());
+  add_counter(final, "slots_stepped", slot_latency_us_.seen());  // evaluation slots included
   // Time from the first slot to the last, without discovery: what slots/s benchmarks divide by.
   add_counter(final, "stepping_us", static_cast<std::uint64_t>((out.now() - run_start_ns_) / 1000));
   add_counter(final, "lost_uav_slots", lost_.lost_uav_slots());

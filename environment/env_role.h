@@ -18,6 +18,7 @@
 #include "common/protocol/learning.h"
 #include "common/protocol/validate.h"
 #include "common/transport/port.h"
+#include "common/util/reservoir.h"
 #include "environment/environment.h"
 #include "environment/lost_uavs.h"
 
@@ -86,8 +87,8 @@ class EnvRole final : public Role {
   bool have_formation_ = false;
   TimeNs slot_start_ns_ = 0;
   TimeNs run_start_ns_ = 0;
-  std::vector<double> slot_latency_us_;
-  msg::Metrics rows_;              // SLOT rows not yet published
+  Reservoir slot_latency_us_{kFigureSample, 1};  // of every slot stepped
+  msg::Metrics rows_;                            // SLOT rows not yet published
   std::size_t rows_per_sample_;    // N rows a slot, at most 64 slots and 1024 rows (the IDL bound)
   std::uint32_t metrics_seq_ = 0;  // Metrics.seq of the last rows or episode sample
   RejectCounter rejects_;

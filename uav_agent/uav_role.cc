@@ -85,8 +85,8 @@ void UavRole::maybe_finish(Port& out) {
   // transition still goes to the BS first.
   if (!run_ended_ || transition_) return;
   msg::Metrics final = final_metrics(run_id_, name(), rejects_);
-  if (versions_) add_sample(final, "policy_lag_slots", policy_lag_slots_);
-  add_sample(final, "planner_us", planner_us_);
+  if (versions_) add_sample(final, "policy_lag_slots", policy_lag_slots_.values());
+  add_sample(final, "planner_us", planner_us_.values());
   add_traffic(final, out.traffic());
   out.publish(final);
   finished_ = true;
@@ -200,7 +200,7 @@ void UavRole::try_act(Port& out) {
   if (needs_.peers && peers.empty()) return;  // a peer's proposal is still out
   const TimeNs start = out.now();
   const PlannedAction action = planner_->act(view(p), peers, policy());
-  planner_us_.push_back(static_cast<double>(p.plan_ns + out.now() - start) / 1e3);
+  planner_us_.add(static_cast<double>(p.plan_ns + out.now() - start) / 1e3);
   send_action(p, action, out);
   proposals_.forget_through(p.slot);
   pending_.reset();
@@ -246,7 +246,7 @@ void UavRole::send_action(Pending& p, const PlannedAction& a, Port& out) {
   out.publish(action);
   if (!training()) return;
   transition_ = Transition{p.slot, p.features, a.executed};
-  if (versions_) policy_lag_slots_.push_back(static_cast<double>(train_slot_ - *versions_->tag()));
+  if (versions_) policy_lag_slots_.add(static_cast<double>(train_slot_ - *versions_->tag()));
 }
 
 void UavRole::on_formation(const msg::FormationUpdate& f) {

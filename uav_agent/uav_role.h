@@ -29,6 +29,7 @@
 #include "common/protocol/learning.h"
 #include "common/protocol/validate.h"
 #include "common/transport/port.h"
+#include "common/util/reservoir.h"
 #include "uav_agent/peer_proposals.h"
 #include "uav_agent/planners/registry.h"
 #include "uav_agent/policy_versions.h"
@@ -113,11 +114,12 @@ class UavRole final : public Role {
   std::optional<PolicyVersions> versions_;  // planners that act with the BS's networks
   std::uint64_t train_slot_ = 0;            // g of the current training slot
   std::uint64_t episode_start_ = 0;         // g at the start of the current training episode
-  std::vector<double> policy_lag_slots_;    // per training action: g minus the policy's sync point
+  Reservoir policy_lag_slots_{kFigureSample,
+                              3};  // per training action: g minus the policy's sync point
   // Per action, what the planner's plan() and act() took (the UAV's local decision cost: for
   // BO-MADDPG the BO estimate, the actor and two critic scores), by the port's clock: wall time
   // over DDS, nothing in sim's virtual clock.
-  std::vector<double> planner_us_;
+  Reservoir planner_us_{kFigureSample, 4};
   std::optional<Pending> pending_;
   std::optional<Transition> transition_;
   PeerProposals proposals_;

@@ -15,6 +15,7 @@
 
 #include "common/io/config.h"
 #include "common/transport/inprocess/bus.h"
+#include "common/util/reservoir.h"
 
 namespace skyweave {
 namespace {
@@ -97,6 +98,7 @@ class Driver final : public Role {
     } else if (const auto* r = std::get_if<msg::Metrics>(&m)) {
       for (const msg::SlotRow& row : r->rows()) rows.push_back(row);
       for (const msg::Counter& c : r->counters()) counters[c.name().to_string()] = c.value();
+      for (const msg::Sample& x : r->samples()) samples[x.name().to_string()] = x.values();
     }
   }
   bool finished() const override { return finished_; }
@@ -104,8 +106,9 @@ class Driver final : public Role {
   std::vector<SlotId> slots;        // the slots begun (UAV 1's observations), in order
   std::vector<SlotId> slot_starts;  // the SlotStart samples but the run's end, in order
   std::vector<msg::Observation> observations;
-  std::vector<msg::SlotRow> rows;                 // slots.csv's rows
-  std::map<std::string, std::uint64_t> counters;  // the env's FINAL counters
+  std::vector<msg::SlotRow> rows;                      // slots.csv's rows
+  std::map<std::string, std::uint64_t> counters;       // the env's FINAL counters
+  std::map<std::string, std::vector<double>> samples;  // and samples
 
  private:
   int uavs_;
@@ -133,6 +136,19 @@ TEST(EnvRole, StepsEverySlotWhenEveryActionAndTheFormationAreIn) {
   EXPECT_TRUE(env.finished());
   // Lockstep: no slot start but the run's end (which finished the driver).
   EXPECT_TRUE(driver.slot_starts.empty());
+}
+
+TEST(EnvRole, ARunLongerThanTheFigureSampleReportsEverySlotAndKeepsASampleOfTheirLatencies) {
+  // 2 episodes of 2100 slots: 4200 slot latencies seen, kFigureSample of them kept.
+  static_assert(kFigureSample < 4200);
+  const Config c =
+      parse_config("uavs:\n  count: 1\n  start: [[0, 0]]\nepisode:\n  slots: 2100\n", "env.yaml");
+  EnvRole env(c, "r", 2);
+  Driver driver(1);
+  EXPECT_TRUE(run(env, driver).empty());
+  ASSERT_EQ(driver.slots.size(), 4200u);
+  EXPECT_EQ(driver.counters.at("slots_stepped"), 4200u);
+  EXPECT_EQ(driver.samples.at("slot_latency_us").size(), kFigureSample);
 }
 
 TEST(EnvRole, RealtimeStartsEverySlotWithASlotStart) {

@@ -4,6 +4,7 @@
 
 #include <numeric>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 namespace skyweave {
@@ -45,6 +46,37 @@ TEST(Reservoir, TheSameSeedKeepsTheSameValues) {
   }
   EXPECT_EQ(a.values(), b.values());
   EXPECT_NE(a.values(), c.values());
+}
+
+TEST(Reservoir, ARestoredStateGoesOnAsIfItHadNeverStopped) {
+  // A stream of 3000 into 100 kept: stopped after 40 (still keeping everything) and after 1700
+  // (replacing), each state restored into a reservoir of another seed, which then takes the rest.
+  for (const int stop : {40, 1700}) {
+    SCOPED_TRACE(stop);
+    Reservoir whole(100, 11), first(100, 11), second(100, 99);
+    for (int i = 0; i < 3000; ++i) whole.add(i * 0.5);
+    for (int i = 0; i < stop; ++i) first.add(i * 0.5);
+    second.restore(first.state());
+    EXPECT_EQ(second.values(), first.values());
+    for (int i = stop; i < 3000; ++i) second.add(i * 0.5);
+    EXPECT_EQ(second.values(), whole.values());
+    EXPECT_EQ(second.seen(), 3000U);
+  }
+}
+
+TEST(Reservoir, AStateThisCapacityCannotHaveIsRefused) {
+  Reservoir r(3, 1);
+  for (int i = 0; i < 5; ++i) r.add(i);
+  Reservoir::State too_many = r.state();
+  too_many.values.push_back(9);
+  Reservoir::State too_few{{1.0, 2.0}, 5, r.state().rng};  // 5 seen keep 3
+  Reservoir::State early{{1.0, 2.0}, 1, r.state().rng};    // 1 seen keeps 1
+  Reservoir fresh(3, 1);
+  for (const Reservoir::State& bad : {too_many, too_few, early}) {
+    EXPECT_THROW(fresh.restore(bad), std::invalid_argument);
+  }
+  EXPECT_TRUE(fresh.values().empty());
+  EXPECT_EQ(fresh.seen(), 0U);
 }
 
 }  // namespace

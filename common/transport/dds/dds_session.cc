@@ -39,9 +39,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
-// Bounded: a run of any length keeps at most this many latencies per reader.
-constexpr std::size_t kLatencySample = 4096;
-
 // What DdsSession::on_match_change was given, called from the listener threads.
 class MatchNotifier {
  public:
@@ -66,7 +63,7 @@ class ReaderListener : public fdds::DataReaderListener {
       : take_(take),
         handler_(std::move(handler)),
         matched_(matched),
-        latencies_(kLatencySample, static_cast<std::uint64_t>(kind)),
+        latencies_(kFigureSample, static_cast<std::uint64_t>(kind)),
         on_sample_([this](Message&& m, std::int64_t source_ns, const ParticipantKey& writer) {
           record(source_ns);
           handler_(std::move(m), writer);
