@@ -114,8 +114,8 @@ class UavRole final : public Role {
   std::optional<PolicyVersions> versions_;  // planners that act with the BS's networks
   std::uint64_t train_slot_ = 0;            // g of the current training slot
   std::uint64_t episode_start_ = 0;         // g at the start of the current training episode
-  Reservoir policy_lag_slots_{kFigureSample,
-                              3};  // per training action: g minus the policy's sync point
+  // Per training action: g minus the policy's sync point.
+  Reservoir policy_lag_slots_{kFigureSample, 3};
   // Per action, what the planner's plan() and act() took (the UAV's local decision cost: for
   // BO-MADDPG the BO estimate, the actor and two critic scores), by the port's clock: wall time
   // over DDS, nothing in sim's virtual clock.
