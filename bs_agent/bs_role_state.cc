@@ -87,14 +87,14 @@ void put_reservoir(ByteWriter& w, const Reservoir& sample) {
   const Reservoir::State s = sample.state();
   w.put_doubles(s.values);
   w.put_u64(s.seen);
-  for (const std::uint64_t word : s.rng) w.put_u64(word);
+  w.put_rng(s.rng);
 }
 
 void get_reservoir(ByteReader& r, Reservoir& sample) {
   Reservoir::State s;
   s.values = r.get_doubles();
   s.seen = r.get_u64();
-  for (std::uint64_t& word : s.rng) word = r.get_u64();
+  r.get_rng(s.rng);
   try {
     sample.restore(std::move(s));
   } catch (const std::invalid_argument& e) {

@@ -30,7 +30,7 @@ void Reservoir::restore(State s) {
   }
   values_ = std::move(s.values);
   seen_ = s.seen;
-  rng_.set_state(s.rng);
+  rng_ = s.rng;
 }
 
 }  // namespace skyweave

@@ -31,9 +31,9 @@ class Reservoir {
   struct State {
     std::vector<double> values;
     std::uint64_t seen = 0;
-    Rng::State rng{};
+    Rng rng{0};  // the generator as it stands
   };
-  State state() const { return {values_, seen_, rng_.state()}; }
+  State state() const { return {values_, seen_, rng_}; }
   // Throws std::invalid_argument when `s` cannot be this capacity's: values are every value seen
   // up to the capacity, no more and no fewer.
   void restore(State s);
