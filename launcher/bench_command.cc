@@ -19,6 +19,7 @@
 #include "launcher/common_options.h"
 #include "launcher/slot_floor_processes.h"
 #include "launcher/swarm_run.h"
+#include "launcher/training_floor.h"
 
 namespace skyweave {
 
@@ -34,32 +35,40 @@ void bench_dds_pingpong(const Config& config, const PingPongBench& o) {
 
 namespace {
 
-SlotFloorResult floor_of(const Config& config, int uavs, int slots, bool processes) {
+SlotFloorResult floor_of(const Config& config, int uavs, int slots, bool processes,
+                         bool training = false) {
   return processes ? measure_slot_floor_processes(
-                         config, uavs, slots, std::filesystem::canonical("/proc/self/exe").string())
-                   : measure_slot_floor(config.dds, uavs, slots);
+                         config, uavs, slots, std::filesystem::canonical("/proc/self/exe").string(),
+                         training)
+                   : measure_slot_floor(config.dds, uavs, slots,
+                                        training ? training_flow(config, uavs) : SlotFloorFlow{});
 }
 
 }  // namespace
 
 void bench_slot_floor(const Config& config, const SlotFloorBench& o) {
+  const bool training = o.flow == "training";
   if (!o.role.empty()) {
-    const SlotFloorShare share = run_slot_floor_role(config.dds, o.role, o.uavs, o.slots);
+    const SlotFloorShare share =
+        run_slot_floor_role(config.dds, o.role, o.uavs, o.slots,
+                            training ? training_flow(config, o.uavs) : SlotFloorFlow{});
     const std::filesystem::path file = std::filesystem::absolute(o.share);
     RunDirectory::reopen(file.parent_path())
         .write_file(file.filename().string(), share_to_json(share));
     return;
   }
   const PingPongResult rtt = measure_pingpong(config.dds, 1000);
-  const SlotFloorResult f = floor_of(config, o.uavs, o.slots, o.processes);
+  const SlotFloorResult f = floor_of(config, o.uavs, o.slots, o.processes, training);
   nlohmann::ordered_json j{
       {"bench", "slot-floor"},
       {"transport", config.dds.transport},
+      {"flow", o.flow},
       {"processes", o.processes ? o.uavs + 2 : 1},
       {"uavs", o.uavs},
       {"slots", f.slots},
       {"slots_per_s", f.slots_per_s},
       {"slot_us", {{"p50", f.slot_us_p50}, {"p99", f.slot_us_p99}}},
+      {"cpu_us_per_slot", f.cpu_us_per_slot},
       {"rtt_us_p50", rtt.rtt_us_p50},
       {"floor_over_rtt", rtt.rtt_us_p50 > 0 ? f.slot_us_p50 / rtt.rtt_us_p50 : 0.0}};
   std::cout << j.dump() << std::endl;
@@ -201,6 +210,10 @@ void add_bench_slot_floor(CLI::App& bench, Commands& commands) {
   cmd->add_flag("--processes", a->floor.processes,
                 "each participant in a process of its own, as in a swarm (this program started "
                 "N + 2 times with --role)");
+  cmd->add_option("--flow", a->floor.flow,
+                  "scripted (observation, status, action, formation) or training (BO-MADDPG's: "
+                  "experiences, proposals and policies too, of the configuration's sizes)")
+      ->check(CLI::IsMember({"scripted", "training"}));
   auto* role = cmd->add_option("--role", a->floor.role,
                                "be one participant of a --processes floor: env, bs or uav I "
                                "(what --processes starts)");

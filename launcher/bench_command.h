@@ -22,9 +22,10 @@ void bench_dds_pingpong(const Config& config, const PingPongBench& options);
 struct SlotFloorBench {
   int uavs = 3;
   int slots = 2000;
-  bool processes = false;  // a process per participant (launcher/slot_floor_processes.h)
-  std::string role;        // non-empty: be that one participant of a --processes floor
-  std::string share;       // where that participant writes its share
+  bool processes = false;         // a process per participant (launcher/slot_floor_processes.h)
+  std::string flow = "scripted";  // or "training": BO-MADDPG's (launcher/training_floor.h)
+  std::string role;               // non-empty: be that one participant of a --processes floor
+  std::string share;              // where that participant writes its share
 };
 void bench_slot_floor(const Config& config, const SlotFloorBench& options);
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,9 +12,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "launcher/common_options.h"
 #include "launcher/sim_run.h"
+#include "launcher/slot_floor_processes.h"
 #include "launcher/swarm_run.h"
 
 namespace skyweave {
@@ -88,6 +91,23 @@ void bench_train(const Config& base, const TrainBench& o) {
   const double stepping_s = w["stepping_s"].is_number() ? w["stepping_s"].get<double>() : 0.0;
   bool identical = false;
   const auto files = compare(dir / "sim", dir / "swarm", &identical);
+
+  // What any swarm of this run must add to sim's work: BO-MADDPG's message flow over Fast DDS
+  // with a process per participant, nothing else, on the swarm's transport. With every core busy
+  // all the time on sim's work and that flow's, a slot takes (sim's slot + the floor's CPU) /
+  // cores: the most the swarm could be above sim on this machine.
+  nlohmann::json floor_cpu = nullptr, floor_rate = nullptr, bound = nullptr;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  if (config.learn.algo == Algo::kBoMaddpg) {
+    Config flow = config;
+    flow.dds.transport = swarm_transport(config.dds, o.restart_on_failure);
+    const SlotFloorResult f =
+        measure_slot_floor_processes(flow, o.uavs, static_cast<int>(std::clamp(slots, 1.0, 2000.0)),
+                                     fs::canonical("/proc/self/exe").string(), true);
+    floor_cpu = f.cpu_us_per_slot;
+    floor_rate = f.slots_per_s;
+    if (sim_rate > 0) bound = cores / (1.0 + f.cpu_us_per_slot * 1e-6 * sim_rate);
+  }
   nlohmann::ordered_json j{
       {"bench", "train"},
       {"algo", algo_name(config.learn.algo)},
@@ -101,6 +121,13 @@ void bench_train(const Config& base, const TrainBench& o) {
       {"swarm_stepping_slots_per_s", stepping_s > 0 ? slots / stepping_s : 0.0},
       {"sim_wall_s", s["wall_s"]},
       {"swarm_wall_s", w["wall_s"]},
+      // The whole swarm's CPU (every process, start-up included) and sim's (one thread) a slot.
+      {"swarm_cpu_us_per_slot", w["cpu_us_per_slot"]},
+      {"sim_cpu_us_per_slot", sim_rate > 0 ? 1e6 / sim_rate : 0.0},
+      {"floor_cpu_us_per_slot", floor_cpu},
+      {"floor_slots_per_s", floor_rate},
+      {"cores", cores},
+      {"floor_bound_over_sim", bound},
       {"restart", o.restart_on_failure ? "on-failure" : "never"},
       {"identical", identical},
       {"files", files}};

@@ -1,7 +1,8 @@
 // `skyweave bench train`: the same training run as `skyweave sim` and as `skyweave swarm`, one
 // after the other, printed as one JSON line with both runs' slots per second, their ratio and
 // whether their results were identical (episodes.csv, slots.csv, eval.csv, decisions.csv and the
-// final checkpoint, byte for byte).
+// final checkpoint, byte for byte); for BO-MADDPG also the floor of its message flow (bench
+// slot-floor --flow training --processes) and the ratio to sim that floor leaves room for.
 #pragma once
 
 #include <string>

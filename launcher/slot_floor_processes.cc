@@ -40,6 +40,10 @@ std::string share_to_json(const SlotFloorShare& s) {
                          {"statuses", s.statuses},
                          {"actions", s.actions},
                          {"formations", s.formations},
+                         {"experiences", s.experiences},
+                         {"proposals", s.proposals},
+                         {"policies", s.policies},
+                         {"cpu_s", s.cpu_s},
                          {"took_us", s.took_us},
                          {"timed_s", s.timed_s}};
   return j.dump();
@@ -54,6 +58,10 @@ SlotFloorShare share_from_json(const std::string& text, const std::string& sourc
     s.statuses = j.at("statuses").get<long>();
     s.actions = j.at("actions").get<long>();
     s.formations = j.at("formations").get<long>();
+    s.experiences = j.at("experiences").get<long>();
+    s.proposals = j.at("proposals").get<long>();
+    s.policies = j.at("policies").get<long>();
+    s.cpu_s = j.at("cpu_s").get<double>();
     s.took_us = j.at("took_us").get<std::vector<double>>();
     s.timed_s = j.at("timed_s").get<double>();
     return s;
@@ -63,7 +71,7 @@ SlotFloorShare share_from_json(const std::string& text, const std::string& sourc
 }
 
 SlotFloorResult measure_slot_floor_processes(const Config& config, int uavs, int slots,
-                                             const std::string& program) {
+                                             const std::string& program, bool training) {
   if (uavs < 1) throw std::invalid_argument("slot-floor: uavs must be >= 1");
   if (slots < 1) throw std::invalid_argument("slot-floor: slots must be >= 1");
   const fs::path dir = fs::temp_directory_path() / ("skyweave-floor-" + std::to_string(::getpid()));
@@ -86,8 +94,9 @@ SlotFloorResult measure_slot_floor_processes(const Config& config, int uavs, int
     const std::string stem = role_file_stem(role);
     children.push_back({role,
                         {program, "bench", "slot-floor", "--config", (dir / "config.yaml").string(),
-                         "--uavs", std::to_string(uavs), "--slots", std::to_string(slots), "--role",
-                         role, "--share", (dir / (stem + ".json")).string()},
+                         "--uavs", std::to_string(uavs), "--slots", std::to_string(slots), "--flow",
+                         training ? "training" : "scripted", "--role", role, "--share",
+                         (dir / (stem + ".json")).string()},
                         {},
                         (dir / (stem + ".log")).string()});
   }

@@ -26,19 +26,28 @@ TEST(SlotFloorProcesses, EachParticipantInAProcessOfItsOwnDeliversExactlyTheFlow
       measure_slot_floor_processes(config, uavs, slots, SKYWEAVE_BINARY), uavs, slots);
 }
 
+// The paper's sync_every 10: of the 40 slots stepped, 0, 10, 20, 30 are sync points.
+TEST(SlotFloorProcesses, EachParticipantInAProcessOfItsOwnDeliversExactlyTheTrainingFlow) {
+  const Config config = load_config(testing::kPaper, {"dds.transport=udp"});
+  const int uavs = 2, slots = 30;
+  testing::expect_training_flow_of_each_slot(
+      measure_slot_floor_processes(config, uavs, slots, SKYWEAVE_BINARY, true), uavs, slots, 4);
+}
+
 TEST(SlotFloorProcesses, AParticipantThatFailsIsNamedWithWhatItSaid) {
   const std::filesystem::path program =
       std::filesystem::temp_directory_path() / ("floor-fails-" + std::to_string(getpid()));
   {
     std::ofstream out(program);
-    out << "#!/bin/sh\necho \"cannot be ${10}\" >&2\nexit 3\n";
+    out << "#!/bin/sh\necho \"cannot be ${12}\" >&2\nexit 3\n";
   }
   std::filesystem::permissions(program, std::filesystem::perms::owner_all);
   try {
     measure_slot_floor_processes(load_config(testing::kPaper), 2, 5, program.string());
     FAIL() << "measured";
   } catch (const std::runtime_error& e) {
-    // Arguments: bench slot-floor --config C --uavs N --slots S --role R: $10 is the role.
+    // Arguments: bench slot-floor --config C --uavs N --slots S --flow F --role R: $12 is the
+    // role.
     const std::string what = e.what();
     EXPECT_NE(what.find(" exited with status 3: cannot be "), std::string::npos) << what;
     const std::size_t named = what.find("slot-floor: ") + 12;
@@ -63,16 +72,22 @@ TEST(SlotFloorProcesses, ARoleTheFloorHasNotIsRefused) {
 // p50 is 20 and p99 40; 4 slots in 0.5 s are 8 slots/s.
 TEST(SlotFloorProcesses, SharesAddUpAndTheEnvsTimesGiveTheSlot) {
   SlotFloorShare env;
+  env.cpu_s = 0.001;
   env.actions = 42;
   env.formations = 14;
   env.took_us = std::vector<double>(10, 1e6);
   for (double t : {10.0, 40.0, 30.0, 20.0}) env.took_us.push_back(t);
   env.timed_s = 0.5;
   SlotFloorShare bs;
+  bs.cpu_s = 0.0002;
   bs.statuses = 42;
+  bs.experiences = 39;
   SlotFloorShare uav;
+  uav.cpu_s = 0.0006;
   uav.observations = 14;
   uav.observations_foreign = 1;
+  uav.proposals = 28;
+  uav.policies = 6;
   const SlotFloorResult r = combine_slot_floor({bs, env, uav}, 4);
   EXPECT_EQ(r.slot_us_p50, 20.0);
   EXPECT_EQ(r.slot_us_p99, 40.0);
@@ -83,6 +98,11 @@ TEST(SlotFloorProcesses, SharesAddUpAndTheEnvsTimesGiveTheSlot) {
   EXPECT_EQ(r.statuses, 42);
   EXPECT_EQ(r.observations, 14);
   EXPECT_EQ(r.observations_foreign, 1);
+  EXPECT_EQ(r.experiences, 39);
+  EXPECT_EQ(r.proposals, 28);
+  EXPECT_EQ(r.policies, 6);
+  // 1.8 ms of CPU in all over 4 slots.
+  EXPECT_NEAR(r.cpu_us_per_slot, 450.0, 1e-9);
   // No share with the times, or times of another number of slots.
   EXPECT_THROW(combine_slot_floor({bs, uav}, 4), std::invalid_argument);
   EXPECT_THROW(combine_slot_floor({env}, 5), std::invalid_argument);
@@ -95,6 +115,10 @@ TEST(SlotFloorProcesses, AShareSurvivesItsJsonAndABadOneIsNamed) {
   s.statuses = 4;
   s.actions = 5;
   s.formations = 6;
+  s.experiences = 8;
+  s.proposals = 9;
+  s.policies = 10;
+  s.cpu_s = 0.125;
   s.took_us = {0.5, 1234.25};
   s.timed_s = 7.75;
   const SlotFloorShare back = share_from_json(share_to_json(s), "f");
@@ -103,6 +127,10 @@ TEST(SlotFloorProcesses, AShareSurvivesItsJsonAndABadOneIsNamed) {
   EXPECT_EQ(back.statuses, 4);
   EXPECT_EQ(back.actions, 5);
   EXPECT_EQ(back.formations, 6);
+  EXPECT_EQ(back.experiences, 8);
+  EXPECT_EQ(back.proposals, 9);
+  EXPECT_EQ(back.policies, 10);
+  EXPECT_EQ(back.cpu_s, 0.125);
   EXPECT_EQ(back.took_us, s.took_us);
   EXPECT_EQ(back.timed_s, 7.75);
   for (const char* bad : {"", "{}", "{\"observations\": \"x\"}", "[1]"}) {

@@ -503,9 +503,33 @@ TEST(DdsSlotFloor, DeliversExactlyTheFlowOfEachSlot) {
   testing::expect_flow_of_each_slot(measure_slot_floor(dds, uavs, slots), uavs, slots);
 }
 
+// 50 slots stepped with a sync point every 7: slots 0, 7, ..., 49, the last one's policies sent
+// on the experiences of slot 48.
+TEST(DdsSlotFloor, DeliversExactlyTheTrainingFlowOfEachSlot) {
+  DdsConfig dds;
+  dds.domain = 100 + getpid() % 100;
+  SlotFloorFlow flow;
+  flow.training = true;
+  flow.sync_every = 7;
+  flow.obs_dim = 13;
+  flow.actor_floats = 5000;
+  flow.critic_floats = 7000;
+  const int uavs = 3, slots = 40;
+  testing::expect_training_flow_of_each_slot(measure_slot_floor(dds, uavs, slots, flow), uavs,
+                                             slots, 8);
+}
+
 TEST(DdsSlotFloor, RefusesAnEmptySwarm) {
   EXPECT_THROW(measure_slot_floor(DdsConfig{}, 0, 10), std::invalid_argument);
   EXPECT_THROW(measure_slot_floor(DdsConfig{}, 1, 0), std::invalid_argument);
+  SlotFloorFlow never;
+  never.training = true;
+  never.sync_every = 0;
+  EXPECT_THROW(measure_slot_floor(DdsConfig{}, 1, 10, never), std::invalid_argument);
+  SlotFloorFlow negative;
+  negative.training = true;
+  negative.critic_floats = -1;
+  EXPECT_THROW(measure_slot_floor(DdsConfig{}, 1, 10, negative), std::invalid_argument);
 }
 
 }  // namespace

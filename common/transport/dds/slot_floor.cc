@@ -1,9 +1,12 @@
 #include "common/transport/dds/slot_floor.h"
 
+#include <time.h>
+
 #include <atomic>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -31,14 +34,31 @@ constexpr auto kSlotTimeout = std::chrono::seconds(5);
 constexpr auto kQuietTimeout = kMatchTimeout;
 const std::string kPrefix = "skyweave/bench/floor/";
 
+// CPU time of every thread of this process (a system call: taken twice per participant, never per
+// sample).
+double process_cpu_s() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 struct Counters {
   std::atomic<long> observations{0}, observations_foreign{0}, statuses{0}, actions{0},
-      formations{0};
+      formations{0}, experiences{0}, proposals{0}, policies{0};
+  // The process's CPU time when its participant took the first sample of the first timed slot
+  // (negative: not yet).
+  std::atomic<double> cpu_from{-1};
+
+  void timed_slot_began() {
+    double unset = -1;
+    if (cpu_from.load() < 0) cpu_from.compare_exchange_strong(unset, process_cpu_s());
+  }
 
   // Read once the sessions are gone (no listener thread writes any more); the env adds its slot
   // times.
-  SlotFloorShare share(std::vector<double> took_us = {}, double timed_s = 0) const {
+  SlotFloorShare share(double cpu_s, std::vector<double> took_us = {}, double timed_s = 0) const {
     SlotFloorShare s;
+    s.cpu_s = cpu_s;
     s.took_us = std::move(took_us);
     s.timed_s = timed_s;
     s.observations = observations;
@@ -46,18 +66,27 @@ struct Counters {
     s.statuses = statuses;
     s.actions = actions;
     s.formations = formations;
+    s.experiences = experiences;
+    s.proposals = proposals;
+    s.policies = policies;
     return s;
   }
   long total() const {
-    return observations + observations_foreign + statuses + actions + formations;
+    return observations + observations_foreign + statuses + actions + formations + experiences +
+           proposals + policies;
   }
 };
+
+bool sync_point(std::uint32_t slot, const SlotFloorFlow& flow) {
+  return slot % static_cast<std::uint32_t>(flow.sync_every) == 0;
+}
+std::vector<float> floats(int n) { return std::vector<float>(static_cast<std::size_t>(n), 0.0F); }
 
 // The env: writes each slot's samples, counts the slot's answers and starts the next slot.
 class EnvRole {
  public:
-  EnvRole(DdsSession& session, int uavs, long slots, Counters& count)
-      : session_(session), uavs_(uavs), slots_(slots) {
+  EnvRole(DdsSession& session, int uavs, long slots, const SlotFloorFlow& flow, Counters& count)
+      : session_(session), uavs_(uavs), slots_(slots), flow_(flow), count_(count) {
     for (int i = 1; i <= uavs; ++i) {
       observation_out_.push_back(
           session.add_writer(Topic::kObservation, kPrefix + "observation", uav_name(i)));
@@ -136,12 +165,14 @@ class EnvRole {
       started_ = Clock::now();
       if (slot == kWarmUp) timed_from_ = started_;
     }
+    if (slot == kWarmUp) count_.timed_slot_began();
     // The observations first, as the env writes them: they start the slot's critical path.
     for (int i = 0; i < uavs_; ++i) {
       msg::Observation o;
       o.run_id("floor");
       o.uav(static_cast<std::uint16_t>(i + 1));
       o.slot(slot);
+      if (flow_.training) o.features() = floats(flow_.obs_dim);
       session_.write(observation_out_[static_cast<std::size_t>(i)], Message(o));
     }
   }
@@ -149,6 +180,8 @@ class EnvRole {
   DdsSession& session_;
   const int uavs_;
   const long slots_;
+  const SlotFloorFlow flow_;
+  Counters& count_;
   int action_in_ = -1, formation_in_ = -1;
   std::vector<int> observation_out_;
   mutable std::mutex mutex_;
@@ -160,85 +193,225 @@ class EnvRole {
 };
 
 // The BS: the N-th status of a slot is the last (a UAV sends slot t+1's only after the formation
-// of slot t reached the env), so a counter is enough.
+// of slot t reached the env), so a counter is enough; a UAV's experience of slot t - 1 may come
+// after its status of slot t (another writer), so those are counted per slot.
 class BsRole {
  public:
-  BsRole(DdsSession& session, int uavs, Counters& count) : session_(session), uavs_(uavs) {
+  BsRole(DdsSession& session, int uavs, const SlotFloorFlow& flow, Counters& count)
+      : session_(session), uavs_(uavs), flow_(flow) {
     formation_out_ = session.add_writer(Topic::kFormation, kPrefix + "formation");
     const Participant reader;
     status_in_ = session.add_reader(
         Topic::kStatus, kPrefix + "status",
         [this, &count](Message&& m) {
           ++count.statuses;
+          const std::uint32_t slot = std::get<msg::Status>(m).slot();
+          if (slot == kWarmUp) count.timed_slot_began();
           std::lock_guard lock(mutex_);
           if (++statuses_of_slot_ < uavs_) return;
           statuses_of_slot_ = 0;
           msg::FormationUpdate f;
           f.run_id("floor");
-          f.slot(std::get<msg::Status>(m).slot());
+          f.slot(slot);
           session_.write(formation_out_, Message(f));
         },
         read_partition(reader, Topic::kStatus));
+    if (!flow.training) return;
+    experience_in_ = session.add_reader(
+        Topic::kExperience, kPrefix + "experience",
+        [this, &count](Message&& m) {
+          ++count.experiences;
+          const std::uint32_t slot = std::get<msg::Experience>(m).slot();
+          std::lock_guard lock(mutex_);
+          if (++experiences_of_slot_[slot] < uavs_) return;
+          experiences_of_slot_.erase(slot);
+          if (sync_point(slot + 1, flow_)) send_policies(slot + 1);
+        },
+        read_partition(reader, Topic::kExperience));
+    for (int i = 1; i <= uavs; ++i) {
+      policy_out_.push_back(session.add_writer(Topic::kPolicy, kPrefix + "policy", uav_name(i)));
+    }
   }
 
   bool matched() const {
-    return session_.matched_readers(formation_out_) == 1 &&
-           session_.matched_writers(status_in_) == uavs_;
+    bool ok = session_.matched_readers(formation_out_) == 1 &&
+              session_.matched_writers(status_in_) == uavs_;
+    if (!flow_.training) return ok;
+    for (int w : policy_out_) ok = ok && session_.matched_readers(w) == 1;
+    return ok && session_.matched_writers(experience_in_) == uavs_;
+  }
+
+  // Slot 0 is a sync point whose policies need no experience: sent once every endpoint matched.
+  void start() {
+    if (!flow_.training) return;
+    std::lock_guard lock(mutex_);
+    send_policies(0);
   }
 
  private:
+  void send_policies(std::uint32_t tag) {
+    for (int i = 0; i < uavs_; ++i) {
+      msg::Policy p;
+      p.run_id("floor");
+      p.uav(static_cast<std::uint16_t>(i + 1));
+      p.slot(tag);
+      p.actor() = floats(flow_.actor_floats);
+      p.critic() = floats(flow_.critic_floats);
+      session_.write(policy_out_[static_cast<std::size_t>(i)], Message(p));
+    }
+  }
+
   DdsSession& session_;
   const int uavs_;
-  int formation_out_ = -1, status_in_ = -1;
+  const SlotFloorFlow flow_;
+  int formation_out_ = -1, status_in_ = -1, experience_in_ = -1;
+  std::vector<int> policy_out_;
   std::mutex mutex_;
   int statuses_of_slot_ = 0;
+  std::map<std::uint32_t, int> experiences_of_slot_;
 };
 
-// UAV `id`: answers its observation with a status and an action.
+// UAV `id`: answers its observation with a status and an action; in the training flow with its
+// experience of the slot before, the status, then (at a sync point once it holds the slot's
+// policy) a proposal, and the action once every peer's proposal of the slot is in.
 class UavRole {
  public:
-  UavRole(DdsSession& session, int id, Counters& count) : session_(session) {
+  UavRole(DdsSession& session, int id, int uavs, const SlotFloorFlow& flow, Counters& count)
+      : session_(session), id_(id), uavs_(uavs), flow_(flow), count_(count) {
     status_out_ =
         session.add_writer(Topic::kStatus, kPrefix + "status", write_partition_of_uav(id));
     action_out_ =
         session.add_writer(Topic::kAction, kPrefix + "action", write_partition_of_uav(id));
     observation_in_ = session.add_reader(
         Topic::kObservation, kPrefix + "observation",
-        [this, &count, id](Message&& m) {
-          const auto& o = std::get<msg::Observation>(m);
-          if (o.uav() != id) {
-            ++count.observations_foreign;
-            return;
-          }
-          ++count.observations;
-          msg::Status s;
-          s.run_id("floor");
-          s.uav(static_cast<std::uint16_t>(id));
-          s.slot(o.slot());
-          session_.write(status_out_, Message(s));
-          msg::UavAction a;
-          a.run_id("floor");
-          a.uav(static_cast<std::uint16_t>(id));
-          a.slot(o.slot());
-          session_.write(action_out_, Message(a));
+        [this](Message&& m) { on_observation(std::get<msg::Observation>(m)); }, uav_name(id));
+    if (!flow.training) return;
+    experience_out_ =
+        session.add_writer(Topic::kExperience, kPrefix + "experience", write_partition_of_uav(id));
+    policy_in_ = session.add_reader(
+        Topic::kPolicy, kPrefix + "policy",
+        [this](Message&& m) {
+          ++count_.policies;
+          std::lock_guard lock(mutex_);
+          policy_tag_ = std::get<msg::Policy>(m).slot();
+          step();
         },
         uav_name(id));
+    // Every UAV's proposals, its own among them (a swarm's UAV drops it the same way).
+    const Participant reader;
+    proposal_out_ =
+        session.add_writer(Topic::kProposal, kPrefix + "proposal", write_partition_of_uav(id));
+    proposal_in_ = session.add_reader(
+        Topic::kProposal, kPrefix + "proposal",
+        [this](Message&& m) {
+          const auto& p = std::get<msg::Proposal>(m);
+          if (p.uav() == id_) return;
+          ++count_.proposals;
+          std::lock_guard lock(mutex_);
+          ++proposals_of_slot_[p.slot()];
+          step();
+        },
+        read_partition(reader, Topic::kProposal));
   }
 
   bool matched() const {
-    return session_.matched_readers(status_out_) == 1 &&
-           session_.matched_readers(action_out_) == 1 &&
-           session_.matched_writers(observation_in_) == 1;
+    const bool ok = session_.matched_readers(status_out_) == 1 &&
+                    session_.matched_readers(action_out_) == 1 &&
+                    session_.matched_writers(observation_in_) == 1;
+    if (!flow_.training) return ok;
+    // The proposal writer's readers: every UAV's, its own included.
+    return ok && session_.matched_readers(experience_out_) == 1 &&
+           session_.matched_writers(policy_in_) == 1 &&
+           session_.matched_readers(proposal_out_) == uavs_ &&
+           session_.matched_writers(proposal_in_) == uavs_;
+  }
+
+  // The slots it has acted in.
+  long acted() const {
+    std::lock_guard lock(mutex_);
+    return acted_;
   }
 
  private:
+  void on_observation(const msg::Observation& o) {
+    if (o.uav() != id_) {
+      ++count_.observations_foreign;
+      return;
+    }
+    ++count_.observations;
+    if (o.slot() == kWarmUp) count_.timed_slot_began();
+    std::lock_guard lock(mutex_);
+    slot_ = o.slot();
+    if (flow_.training && slot_ > 0) {
+      msg::Experience e;
+      e.run_id("floor");
+      e.uav(static_cast<std::uint16_t>(id_));
+      e.slot(slot_ - 1);
+      e.obs() = floats(flow_.obs_dim);
+      e.action() = floats(flow_.act_dim);
+      e.next_obs() = floats(flow_.obs_dim);
+      session_.write(experience_out_, Message(e));
+    }
+    msg::Status s;
+    s.run_id("floor");
+    s.uav(static_cast<std::uint16_t>(id_));
+    s.slot(slot_);
+    session_.write(status_out_, Message(s));
+    observed_ = true;
+    proposed_ = !flow_.training;
+    step();
+  }
+
+  // Proposes once the slot's policy is in, acts once the peers' proposals are: whichever sample
+  // comes last.
+  void step() {
+    if (!observed_) return;
+    if (!proposed_) {
+      if (sync_point(slot_, flow_) && (!policy_tag_ || *policy_tag_ < slot_)) return;
+      msg::Proposal p;
+      p.run_id("floor");
+      p.uav(static_cast<std::uint16_t>(id_));
+      p.slot(slot_);
+      p.obs() = floats(flow_.obs_dim);
+      session_.write(proposal_out_, Message(p));
+      proposed_ = true;
+    }
+    if (flow_.training) {
+      const auto peers = proposals_of_slot_.find(slot_);
+      if (uavs_ > 1 && (peers == proposals_of_slot_.end() || peers->second < uavs_ - 1)) return;
+      if (peers != proposals_of_slot_.end()) proposals_of_slot_.erase(peers);
+    }
+    msg::UavAction a;
+    a.run_id("floor");
+    a.uav(static_cast<std::uint16_t>(id_));
+    a.slot(slot_);
+    session_.write(action_out_, Message(a));
+    observed_ = false;
+    ++acted_;
+  }
+
   DdsSession& session_;
+  const int id_, uavs_;
+  const SlotFloorFlow flow_;
+  Counters& count_;
   int status_out_ = -1, action_out_ = -1, observation_in_ = -1;
+  int experience_out_ = -1, proposal_out_ = -1, proposal_in_ = -1, policy_in_ = -1;
+  mutable std::mutex mutex_;
+  std::uint32_t slot_ = 0;
+  bool observed_ = false, proposed_ = false;
+  std::optional<std::uint64_t> policy_tag_;
+  std::map<std::uint32_t, int> proposals_of_slot_;
+  long acted_ = 0;
 };
 
-void check_sizes(int uavs, int slots) {
+void check_sizes(int uavs, int slots, const SlotFloorFlow& flow) {
   if (uavs < 1) throw std::invalid_argument("slot-floor: uavs must be >= 1");
   if (slots < 1) throw std::invalid_argument("slot-floor: slots must be >= 1");
+  if (!flow.training) return;
+  if (flow.sync_every < 1) throw std::invalid_argument("slot-floor: sync_every must be >= 1");
+  if (flow.obs_dim < 0 || flow.act_dim < 0 || flow.actor_floats < 0 || flow.critic_floats < 0) {
+    throw std::invalid_argument("slot-floor: a sample size is negative");
+  }
 }
 
 // Fast DDS drops what a writer sends before a volatile reader matched: start once all did.
@@ -285,14 +458,16 @@ int uav_id_of(const std::string& role, int uavs) {
 
 }  // namespace
 
-SlotFloorResult measure_slot_floor(const DdsConfig& given, int uavs, int slots) {
-  check_sizes(uavs, slots);
+SlotFloorResult measure_slot_floor(const DdsConfig& given, int uavs, int slots,
+                                   const SlotFloorFlow& flow) {
+  check_sizes(uavs, slots, flow);
   // The floor's writers heartbeat as a swarm of `uavs` UAVs does.
   const DdsConfig dds = given.of_swarm(uavs);
   const dds::ScopedIntraprocessOff intraprocess_off;
-  Counters count;  // outlives the sessions, whose listener threads write it
+  // Both outlive the sessions, whose listener threads write them: the env's and the others'.
+  Counters count, others;
   std::vector<double> took_us;
-  double timed_s = 0;
+  double timed_s = 0, cpu_s = 0;
   {
     // Sessions[0] the env's, [1] the BS's, then the UAVs'; they go before the roles whose
     // handlers their listener threads call.
@@ -306,12 +481,13 @@ SlotFloorResult measure_slot_floor(const DdsConfig& given, int uavs, int slots) 
           std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", uav_name(i)}));
     }
     DdsSession& env = *sessions[0];
-    EnvRole env_role(env, uavs, kWarmUp + slots, count);
-    BsRole bs_role(*sessions[1], uavs, count);
+    // One process: the env's start of the timed slots is every participant's.
+    EnvRole env_role(env, uavs, kWarmUp + slots, flow, count);
+    BsRole bs_role(*sessions[1], uavs, flow, others);
     std::vector<std::unique_ptr<UavRole>> uav_roles;
     for (int i = 1; i <= uavs; ++i) {
-      uav_roles.push_back(
-          std::make_unique<UavRole>(*sessions[static_cast<std::size_t>(i + 1)], i, count));
+      uav_roles.push_back(std::make_unique<UavRole>(*sessions[static_cast<std::size_t>(i + 1)], i,
+                                                    uavs, flow, others));
     }
     wait_for_match(
         [&] {
@@ -320,63 +496,72 @@ SlotFloorResult measure_slot_floor(const DdsConfig& given, int uavs, int slots) 
           return ok;
         },
         uavs + 2);
+    bs_role.start();
     env_role.run();
+    cpu_s = process_cpu_s() - count.cpu_from;
     // The last slot's answers are in; what the env wrote is acknowledged before closing.
     env.wait_for_acknowledgments(std::chrono::seconds(5));
     sessions.clear();
     took_us = env_role.took_us();
     timed_s = env_role.timed_s();
   }
-  return combine_slot_floor({count.share(std::move(took_us), timed_s)}, slots);
+  return combine_slot_floor({count.share(cpu_s, std::move(took_us), timed_s), others.share(0)},
+                            slots);
 }
 
 SlotFloorShare run_slot_floor_role(const DdsConfig& given, const std::string& role, int uavs,
-                                   int slots) {
-  check_sizes(uavs, slots);
+                                   int slots, const SlotFloorFlow& flow) {
+  check_sizes(uavs, slots, flow);
   // The floor's writers heartbeat as a swarm of `uavs` UAVs does.
   const DdsConfig dds = given.of_swarm(uavs);
   const int id = uav_id_of(role, uavs);
   if (role != "env" && role != "bs" && id == 0) {
-    throw std::invalid_argument("slot-floor: no role '" + role + "' (env, bs or uav 1.." +
-                                std::to_string(uavs) + ")");
+    throw std::invalid_argument("slot-floor: no role '" + role +
+                                "' (env, bs or uav I, 1 <= I <= " + std::to_string(uavs) + ")");
   }
-  const dds::ScopedIntraprocessOff intraprocess_off;
+  // Fast DDS's same-process delivery stays on, as in a swarm: only a UAV's own proposals take it.
   Counters count;  // outlives the session, whose listener threads write it
   const long stepped = kWarmUp + slots;
   // dds.discovery hubs as in a swarm: participant ids and peers from the swarm's topology, whose
   // env, BS and UAVs exchange the floor's topics (its launcher is absent here).
   std::optional<dds::HubPeers> hubs;
   if (dds.discovery == "hubs") {
-    const std::vector<Participant> topology = swarm_topology(uavs, {false, false, false});
+    const std::vector<Participant> topology =
+        swarm_topology(uavs, {flow.training, flow.training, false});
     hubs = dds::HubPeers{participant_index(topology, role), discovery_peers(topology, role)};
   }
   // The session goes before the role whose handlers its listener threads call: each branch ends
   // it (its last answers acknowledged) while its role is still alive.
   auto session = std::make_unique<DdsSession>(dds, "", dds::ParticipantIdentity{"floor", role},
                                               hubs ? &*hubs : nullptr);
+  double cpu_s = 0;
   auto end_session = [&] {
+    cpu_s = process_cpu_s() - count.cpu_from;
     session->wait_for_acknowledgments(std::chrono::seconds(5));
     session.reset();
   };
   if (role == "env") {
-    EnvRole env(*session, uavs, stepped, count);
+    EnvRole env(*session, uavs, stepped, flow, count);
     wait_for_match([&] { return env.matched(); }, uavs + 2);
     env.run();
     end_session();
-    return count.share(env.took_us(), env.timed_s());
+    return count.share(cpu_s, env.took_us(), env.timed_s());
   }
   if (role == "bs") {
-    BsRole bs(*session, uavs, count);
+    BsRole bs(*session, uavs, flow, count);
     wait_for_match([&] { return bs.matched(); }, uavs + 2);
-    wait_until([&] { return count.statuses == uavs * stepped; }, count, role);
+    bs.start();
+    const long experiences = flow.training ? uavs * (stepped - 1) : 0;
+    wait_until([&] { return count.statuses == uavs * stepped && count.experiences == experiences; },
+               count, role);
     end_session();
-    return count.share();
+    return count.share(cpu_s);
   }
-  UavRole uav(*session, id, count);
+  UavRole uav(*session, id, uavs, flow, count);
   wait_for_match([&] { return uav.matched(); }, uavs + 2);
-  wait_until([&] { return count.observations == stepped; }, count, role);
+  wait_until([&] { return uav.acted() == stepped; }, count, role);
   end_session();
-  return count.share();
+  return count.share(cpu_s);
 }
 
 SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, int slots) {
@@ -388,6 +573,10 @@ SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, in
     r.statuses += s.statuses;
     r.actions += s.actions;
     r.formations += s.formations;
+    r.experiences += s.experiences;
+    r.proposals += s.proposals;
+    r.policies += s.policies;
+    r.cpu_us_per_slot += s.cpu_s * 1e6 / slots;
     if (!s.took_us.empty()) timed = &s;
   }
   if (timed == nullptr || timed->took_us.size() != static_cast<std::size_t>(kWarmUp + slots)) {

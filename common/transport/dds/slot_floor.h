@@ -8,8 +8,9 @@
 // ("from uav i", read with the pattern "from uav *"); the BS answers the N-th status with a
 // formation (to the env); the env starts the next slot once it holds N actions and the formation.
 // Every answer is written on the Fast DDS listener thread that took the sample; samples carry only
-// their slot and UAV id; no model, no validation, no metrics. What the swarm costs above this is
-// the project's; this is what the protocol costs on the machine. Topics skyweave/bench/floor/*.
+// their slot and UAV id (and, in the training flow, vectors of the run's sizes); no model, no
+// validation, no metrics. What the swarm costs above this is the project's; this is what the
+// protocol costs on the machine. Topics skyweave/bench/floor/*.
 //
 // Two ways to run it: all N + 2 participants in this process (measure_slot_floor; intraprocess
 // delivery off, as in the ping-pong, so every sample goes through the transport of
@@ -26,6 +27,23 @@
 
 namespace skyweave {
 
+// The training flow of BO-MADDPG on top of the scripted one (docs/protocol.md, one lockstep
+// slot): UAV i also sends the BS its experience of the slot before (from slot 1 on), before its
+// status, and its peers a proposal after it, and acts once it holds every peer's proposal of the
+// slot; at a sync point (a slot t with t % sync_every == 0, slot 0 included) it proposes only once
+// it holds the policy tagged t, which the BS sends each UAV into its partition once it holds
+// every UAV's experience of slot t - 1 (slot 0's at once). Samples of the run's sizes: o_i of
+// obs_dim floats in the observation, the proposal and the experience (twice, with act_dim floats
+// of action), actor_floats + critic_floats in a policy. Off: the scripted flow alone.
+struct SlotFloorFlow {
+  bool training = false;
+  int sync_every = 10;
+  int obs_dim = 0;
+  int act_dim = 2;
+  int actor_floats = 0;
+  int critic_floats = 0;
+};
+
 struct SlotFloorResult {
   double slot_us_p50 = 0;
   double slot_us_p99 = 0;
@@ -37,16 +55,27 @@ struct SlotFloorResult {
   long statuses = 0;              // by the BS
   long actions = 0;               // by the env
   long formations = 0;            // by the env
+  long experiences = 0;           // by the BS (training flow)
+  long proposals = 0;             // by the UAVs, their peers' (training flow)
+  long policies = 0;              // by the UAVs, each its own (training flow)
+  // CPU time of every thread of the participants' processes over the timed slots, a slot.
+  double cpu_us_per_slot = 0;
 };
 
-// Throws std::invalid_argument for uavs < 1 or slots < 1, std::runtime_error if the participants
-// do not match within 60 s or a slot takes longer than 5 s.
-SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots);
+// Throws std::invalid_argument for uavs < 1, slots < 1 or a training flow with sync_every < 1 or a
+// negative size, std::runtime_error if the participants do not match within 60 s or a slot takes
+// longer than 5 s.
+SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots,
+                                   const SlotFloorFlow& flow = {});
 
-// What one participant of the floor took (its counters of SlotFloorResult) and, for the env, the
-// time of every slot stepped (warm-up included) and the timed slots' wall time.
+// What one participant of the floor took (its counters of SlotFloorResult), the CPU time its
+// process spent from its first sample of the first timed slot to its last answer (the env: the
+// timed slots) and, for the env, the time of every slot stepped (warm-up included) and the timed
+// slots' wall time.
 struct SlotFloorShare {
   long observations = 0, observations_foreign = 0, statuses = 0, actions = 0, formations = 0;
+  long experiences = 0, proposals = 0, policies = 0;
+  double cpu_s = 0;
   std::vector<double> took_us;
   double timed_s = 0;
 };
@@ -58,9 +87,10 @@ struct SlotFloorShare {
 // Throws std::invalid_argument for a bad role, uavs or slots, std::runtime_error if it does not
 // match within 60 s or nothing arrives for 60 s (the env: a slot takes longer than 5 s).
 SlotFloorShare run_slot_floor_role(const DdsConfig& dds, const std::string& role, int uavs,
-                                   int slots);
+                                   int slots, const SlotFloorFlow& flow = {});
 
-// The participants' shares summed, the slot times taken from the env's (the one with took_us).
+// The participants' shares summed (their CPU times too), the slot times taken from the env's (the
+// one with took_us).
 // Throws std::invalid_argument if no share has the slots' times.
 SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, int slots);
 
