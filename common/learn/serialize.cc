@@ -42,7 +42,16 @@ std::vector<float> mlp_to_floats(const Mlp& mlp) {
   return out;
 }
 
-Mlp mlp_from_floats(std::span<const float> f) {
+namespace {
+
+// What the header of an MLP's floats says, checked against the floats there are.
+struct FloatsLayout {
+  std::vector<int> sizes;
+  Output output = Output::kLinear;
+  std::size_t header = 0;  // floats before the parameters
+};
+
+FloatsLayout layout_of(std::span<const float> f) {
   if (f.size() < 2 || f[0] != kMlpFormat) {
     throw std::invalid_argument("policy weights: not an MLP of format 1 (" +
                                 std::to_string(f.size()) + " floats)");
@@ -54,39 +63,55 @@ Mlp mlp_from_floats(std::span<const float> f) {
   if (!whole_in(f[1], 2, 64) || f.size() < 3 + static_cast<std::size_t>(f[1])) {
     throw std::invalid_argument("policy weights: bad layer count " + std::to_string(f[1]));
   }
+  FloatsLayout layout;
   const auto n_sizes = static_cast<std::size_t>(f[1]);
-  std::vector<int> sizes;
   for (std::size_t k = 0; k < n_sizes; ++k) {
     if (!whole_in(f[2 + k], 1, kMaxLayerSize)) {
       throw std::invalid_argument("policy weights: layer size " + std::to_string(f[2 + k]) +
                                   " is not a whole number in [1, 2^24]");
     }
-    sizes.push_back(static_cast<int>(f[2 + k]));
+    layout.sizes.push_back(static_cast<int>(f[2 + k]));
   }
   const float output = f[2 + n_sizes];
   if (output != 0.0f && output != 1.0f) {
     throw std::invalid_argument("policy weights: output kind " + std::to_string(output) +
                                 " is neither 0 (linear) nor 1 (tanh)");
   }
-  const std::size_t header = 3 + n_sizes;
+  layout.output = output == 1.0f ? Output::kTanh : Output::kLinear;
+  layout.header = 3 + n_sizes;
   std::uint64_t needed = 0;  // below 64 * 2^48
   for (std::size_t l = 0; l + 1 < n_sizes; ++l) {
-    needed += std::uint64_t(sizes[l + 1]) * std::uint64_t(sizes[l]) + std::uint64_t(sizes[l + 1]);
+    needed += std::uint64_t(layout.sizes[l + 1]) * std::uint64_t(layout.sizes[l]) +
+              std::uint64_t(layout.sizes[l + 1]);
   }
-  if (f.size() - header != needed) {
-    throw std::invalid_argument("policy weights: " + std::to_string(f.size() - header) +
+  if (f.size() - layout.header != needed) {
+    throw std::invalid_argument("policy weights: " + std::to_string(f.size() - layout.header) +
                                 " parameters, layer sizes need " + std::to_string(needed));
   }
-  Mlp mlp(sizes, output == 1.0f ? Output::kTanh : Output::kLinear);
-  std::memcpy(mlp.params().data(), f.data() + header, sizeof(float) * mlp.num_params());
+  return layout;
+}
+
+}  // namespace
+
+Mlp mlp_from_floats(std::span<const float> f) {
+  const FloatsLayout layout = layout_of(f);
+  Mlp mlp(layout.sizes, layout.output);
+  std::memcpy(mlp.params().data(), f.data() + layout.header, sizeof(float) * mlp.num_params());
   return mlp;
 }
 
+void check_mlp_floats(std::span<const float> floats, const Mlp& mlp) {
+  const FloatsLayout layout = layout_of(floats);
+  check_sizes(layout.sizes, mlp.sizes(), "policy weights");
+  if (layout.output != mlp.output()) throw std::invalid_argument("policy weights: output kind");
+}
+
 void load_mlp_floats(std::span<const float> floats, Mlp& mlp) {
-  Mlp loaded = mlp_from_floats(floats);
-  check_sizes(loaded.sizes(), mlp.sizes(), "policy weights");
-  if (loaded.output() != mlp.output()) throw std::invalid_argument("policy weights: output kind");
-  mlp.params() = loaded.params();
+  check_mlp_floats(floats, mlp);
+  // In place: a UAV takes a policy every sync point, and a network built for each would be fresh
+  // memory each time (the first touch of a page is dear on a VM).
+  std::memcpy(mlp.params().data(), floats.data() + (floats.size() - mlp.num_params()),
+              sizeof(float) * mlp.num_params());
 }
 
 void ByteWriter::put_raw(const void* data, std::size_t n) {

@@ -24,7 +24,11 @@ namespace skyweave::learn {
 std::vector<float> mlp_to_floats(const Mlp& mlp);
 // Throws std::invalid_argument naming what is wrong (format, sizes, length).
 Mlp mlp_from_floats(std::span<const float> floats);
-// Into an existing network (a UAV's actor): also throws if the layer sizes differ from mlp's.
+// Whether the floats hold a network of mlp's layer sizes and output kind: throws as
+// mlp_from_floats, or if the sizes or the output kind differ from mlp's; changes nothing.
+void check_mlp_floats(std::span<const float> floats, const Mlp& mlp);
+// Into an existing network (a UAV's actor): check_mlp_floats, then the parameters copied into
+// mlp's own; mlp is left as it was when the check throws.
 void load_mlp_floats(std::span<const float> floats, Mlp& mlp);
 
 class ByteWriter {

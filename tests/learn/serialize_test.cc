@@ -53,8 +53,17 @@ TEST(LearnSerialize, MlpRoundTripIsBitExact) {
 TEST(LearnSerialize, RejectsWrongSizesAndLengths) {
   Mlp mlp({5, 7, 3}, Output::kTanh);
   std::vector<float> f = mlp_to_floats(mlp);
+  // A network of other sizes or another output kind is left as it was.
   Mlp other({5, 8, 3}, Output::kTanh);
+  other.params().setConstant(0.25F);
+  EXPECT_THROW(check_mlp_floats(f, other), std::invalid_argument);
   EXPECT_THROW(load_mlp_floats(f, other), std::invalid_argument);
+  EXPECT_TRUE((other.params().array() == 0.25F).all());
+  Mlp linear({5, 7, 3}, Output::kLinear);
+  linear.params().setConstant(0.5F);
+  EXPECT_THROW(load_mlp_floats(f, linear), std::invalid_argument);
+  EXPECT_TRUE((linear.params().array() == 0.5F).all());
+  EXPECT_NO_THROW(check_mlp_floats(f, Mlp({5, 7, 3}, Output::kTanh)));
   f.pop_back();
   EXPECT_THROW(mlp_from_floats(f), std::invalid_argument);
   EXPECT_THROW(mlp_from_floats(std::vector<float>{2.0f, 2.0f}), std::invalid_argument);

@@ -16,18 +16,16 @@ PolicyCopy::PolicyCopy(const learn::MaddpgConfig& shapes, bool with_critic)
 }
 
 void PolicyCopy::load(const msg::Policy& p) {
-  // Both into scratch copies first: a sample whose critic does not fit must not leave a new
+  // Both checked before either is loaded: a sample whose critic does not fit must not leave a new
   // actor behind.
-  learn::Mlp actor = actor_;
-  learn::load_mlp_floats(p.actor(), actor);
-  std::optional<learn::Mlp> critic = critic_;
-  if (critic) {
+  learn::check_mlp_floats(p.actor(), actor_);
+  if (critic_) {
     if (p.critic().empty())
       throw std::invalid_argument("policy without the critic BO-MADDPG needs");
-    learn::load_mlp_floats(p.critic(), *critic);
+    learn::check_mlp_floats(p.critic(), *critic_);
   }
-  actor_ = std::move(actor);
-  critic_ = std::move(critic);
+  learn::load_mlp_floats(p.actor(), actor_);
+  if (critic_) learn::load_mlp_floats(p.critic(), *critic_);
   tag_ = p.slot();
 }
 
