@@ -1,5 +1,6 @@
 #include "launcher/bench_train.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -96,17 +97,23 @@ void bench_train(const Config& base, const TrainBench& o) {
   // with a process per participant, nothing else, on the swarm's transport. With every core busy
   // all the time on sim's work and that flow's, a slot takes (sim's slot + the floor's CPU) /
   // cores: the most the swarm could be above sim on this machine.
-  nlohmann::json floor_cpu = nullptr, floor_rate = nullptr, bound = nullptr;
+  // Where it does not get through, the two runs' figures stand without it.
+  nlohmann::json floor_cpu = nullptr, floor_rate = nullptr, bound = nullptr, floor_error = nullptr;
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   if (config.learn.algo == Algo::kBoMaddpg) {
     Config flow = config;
     flow.dds.transport = swarm_transport(config.dds, o.restart_on_failure);
-    const SlotFloorResult f =
-        measure_slot_floor_processes(flow, o.uavs, static_cast<int>(std::clamp(slots, 1.0, 2000.0)),
-                                     fs::canonical("/proc/self/exe").string(), true);
-    floor_cpu = f.cpu_us_per_slot;
-    floor_rate = f.slots_per_s;
-    if (sim_rate > 0) bound = cores / (1.0 + f.cpu_us_per_slot * 1e-6 * sim_rate);
+    try {
+      const SlotFloorResult f = measure_slot_floor_processes(
+          flow, o.uavs, static_cast<int>(std::clamp(slots, 1.0, 2000.0)),
+          fs::canonical("/proc/self/exe").string(), true);
+      floor_cpu = f.cpu_us_per_slot;
+      floor_rate = f.slots_per_s;
+      if (sim_rate > 0) bound = cores / (1.0 + f.cpu_us_per_slot * 1e-6 * sim_rate);
+    } catch (const std::runtime_error& e) {
+      floor_error = e.what();
+      spdlog::warn("bench train: no floor to compare with: {}", e.what());
+    }
   }
   nlohmann::ordered_json j{
       {"bench", "train"},
@@ -128,6 +135,7 @@ void bench_train(const Config& base, const TrainBench& o) {
       {"floor_slots_per_s", floor_rate},
       {"cores", cores},
       {"floor_bound_over_sim", bound},
+      {"floor_error", floor_error},
       {"restart", o.restart_on_failure ? "on-failure" : "never"},
       {"identical", identical},
       {"files", files}};
