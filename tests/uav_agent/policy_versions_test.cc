@@ -60,12 +60,19 @@ float critic_says(float seed, const Eigen::VectorXf& input) {
   return critic.forward(input, ws)(0, 0);
 }
 
-TEST(PolicyVersions, ActsWithTheWeightsOfTheVersionItsSlotNeeds) {
-  PolicyVersions versions(shapes(), true);
+// A UAV with version 0 (seed 0.1) in use.
+class PolicyVersionsInUse : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_FALSE(versions.offer(policy(0, 0.1F), 100));
+    ASSERT_TRUE(versions.load(0, rejects));
+  }
+  PolicyVersions versions{shapes(), true};
   RejectCounter rejects;
   const Eigen::VectorXf joint = Eigen::VectorXf::LinSpaced(10, -1.0F, 1.0F);
-  ASSERT_FALSE(versions.offer(policy(0, 0.1F), 100));
-  ASSERT_TRUE(versions.load(0, rejects));
+};
+
+TEST_F(PolicyVersionsInUse, ActsWithTheWeightsOfTheVersionItsSlotNeeds) {
   EXPECT_EQ(versions.copy().act(kObs), actor_says(0.1F));
   // Two more held at once, each put in use when its slot comes.
   ASSERT_FALSE(versions.offer(policy(10, 0.5F), 100));
@@ -85,12 +92,7 @@ TEST(PolicyVersions, ActsWithTheWeightsOfTheVersionItsSlotNeeds) {
   EXPECT_EQ(rejects.total(), 0U);
 }
 
-TEST(PolicyVersions, APolicyWhoseCriticDoesNotFitLeavesTheVersionInUse) {
-  PolicyVersions versions(shapes(), true);
-  RejectCounter rejects;
-  const Eigen::VectorXf joint = Eigen::VectorXf::LinSpaced(10, -1.0F, 1.0F);
-  ASSERT_FALSE(versions.offer(policy(0, 0.1F), 100));
-  ASSERT_TRUE(versions.load(0, rejects));
+TEST_F(PolicyVersionsInUse, APolicyWhoseCriticDoesNotFitLeavesTheVersionInUse) {
   // Its actor fits, its critic (10 -> 6 -> 1) does not: neither is taken.
   ASSERT_FALSE(versions.offer(policy(10, 0.5F, {10, 6, 1}), 100));
   EXPECT_FALSE(versions.load(10, rejects));

@@ -82,6 +82,16 @@ bool sync_point(std::uint32_t slot, const SlotFloorFlow& flow) {
 }
 std::vector<float> floats(int n) { return std::vector<float>(static_cast<std::size_t>(n), 0.0F); }
 
+// A sample of the floor's run for UAV `uav` (its sender or addressee) and `slot`.
+template <class Sample>
+Sample sample_of(int uav, std::uint32_t slot) {
+  Sample s;
+  s.run_id("floor");
+  s.uav(static_cast<std::uint16_t>(uav));
+  s.slot(slot);
+  return s;
+}
+
 // The env: writes each slot's samples, counts the slot's answers and starts the next slot.
 class EnvRole {
  public:
@@ -168,10 +178,7 @@ class EnvRole {
     if (slot == kWarmUp) count_.timed_slot_began();
     // The observations first, as the env writes them: they start the slot's critical path.
     for (int i = 0; i < uavs_; ++i) {
-      msg::Observation o;
-      o.run_id("floor");
-      o.uav(static_cast<std::uint16_t>(i + 1));
-      o.slot(slot);
+      auto o = sample_of<msg::Observation>(i + 1, slot);
       if (flow_.training) o.features() = floats(flow_.obs_dim);
       session_.write(observation_out_[static_cast<std::size_t>(i)], Message(o));
     }
@@ -251,10 +258,7 @@ class BsRole {
  private:
   void send_policies(std::uint32_t tag) {
     for (int i = 0; i < uavs_; ++i) {
-      msg::Policy p;
-      p.run_id("floor");
-      p.uav(static_cast<std::uint16_t>(i + 1));
-      p.slot(tag);
+      auto p = sample_of<msg::Policy>(i + 1, tag);
       p.actor() = floats(flow_.actor_floats);
       p.critic() = floats(flow_.critic_floats);
       session_.write(policy_out_[static_cast<std::size_t>(i)], Message(p));
@@ -343,20 +347,13 @@ class UavRole {
     std::lock_guard lock(mutex_);
     slot_ = o.slot();
     if (flow_.training && slot_ > 0) {
-      msg::Experience e;
-      e.run_id("floor");
-      e.uav(static_cast<std::uint16_t>(id_));
-      e.slot(slot_ - 1);
+      auto e = sample_of<msg::Experience>(id_, slot_ - 1);
       e.obs() = floats(flow_.obs_dim);
       e.action() = floats(flow_.act_dim);
       e.next_obs() = floats(flow_.obs_dim);
       session_.write(experience_out_, Message(e));
     }
-    msg::Status s;
-    s.run_id("floor");
-    s.uav(static_cast<std::uint16_t>(id_));
-    s.slot(slot_);
-    session_.write(status_out_, Message(s));
+    session_.write(status_out_, Message(sample_of<msg::Status>(id_, slot_)));
     observed_ = true;
     proposed_ = !flow_.training;
     step();
@@ -368,10 +365,7 @@ class UavRole {
     if (!observed_) return;
     if (!proposed_) {
       if (sync_point(slot_, flow_) && (!policy_tag_ || *policy_tag_ < slot_)) return;
-      msg::Proposal p;
-      p.run_id("floor");
-      p.uav(static_cast<std::uint16_t>(id_));
-      p.slot(slot_);
+      auto p = sample_of<msg::Proposal>(id_, slot_);
       p.obs() = floats(flow_.obs_dim);
       session_.write(proposal_out_, Message(p));
       proposed_ = true;
@@ -381,11 +375,7 @@ class UavRole {
       if (uavs_ > 1 && (peers == proposals_of_slot_.end() || peers->second < uavs_ - 1)) return;
       if (peers != proposals_of_slot_.end()) proposals_of_slot_.erase(peers);
     }
-    msg::UavAction a;
-    a.run_id("floor");
-    a.uav(static_cast<std::uint16_t>(id_));
-    a.slot(slot_);
-    session_.write(action_out_, Message(a));
+    session_.write(action_out_, Message(sample_of<msg::UavAction>(id_, slot_)));
     observed_ = false;
     ++acted_;
   }
