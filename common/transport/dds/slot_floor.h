@@ -16,7 +16,8 @@
 // delivery off, as in the ping-pong, so every sample goes through the transport of
 // `dds.transport`), or one participant per process as in a swarm (run_slot_floor_role in each,
 // launcher/slot_floor_processes.h), which adds what a swarm pays for its process boundaries: a
-// wake-up of another process for every hop, and N + 2 address spaces on the cores. Neither is
+// wake-up of another process for every hop, and N + 2 address spaces on the cores, with Fast DDS's
+// same-process delivery on as there (a UAV's own proposals take it). measure_slot_floor is not
 // thread-safe with other Fast DDS users in the process (see ScopedIntraprocessOff).
 #pragma once
 
