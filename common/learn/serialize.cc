@@ -100,18 +100,25 @@ Mlp mlp_from_floats(std::span<const float> f) {
   return mlp;
 }
 
-void check_mlp_floats(std::span<const float> floats, const Mlp& mlp) {
-  const FloatsLayout layout = layout_of(floats);
+namespace {
+
+// layout_of, and the network's sizes and output kind against it.
+FloatsLayout layout_for(std::span<const float> floats, const Mlp& mlp) {
+  FloatsLayout layout = layout_of(floats);
   check_sizes(layout.sizes, mlp.sizes(), "policy weights");
   if (layout.output != mlp.output()) throw std::invalid_argument("policy weights: output kind");
+  return layout;
 }
 
+}  // namespace
+
+void check_mlp_floats(std::span<const float> floats, const Mlp& mlp) { layout_for(floats, mlp); }
+
 void load_mlp_floats(std::span<const float> floats, Mlp& mlp) {
-  check_mlp_floats(floats, mlp);
+  const FloatsLayout layout = layout_for(floats, mlp);
   // In place: a UAV takes a policy every sync point, and a network built for each would be fresh
   // memory each time (the first touch of a page is dear on a VM).
-  std::memcpy(mlp.params().data(), floats.data() + (floats.size() - mlp.num_params()),
-              sizeof(float) * mlp.num_params());
+  std::memcpy(mlp.params().data(), floats.data() + layout.header, sizeof(float) * mlp.num_params());
 }
 
 void ByteWriter::put_raw(const void* data, std::size_t n) {

@@ -558,14 +558,7 @@ SlotFloorResult combine_slot_floor(const std::vector<SlotFloorShare>& shares, in
   SlotFloorResult r;
   const SlotFloorShare* timed = nullptr;
   for (const SlotFloorShare& s : shares) {
-    r.observations += s.observations;
-    r.observations_foreign += s.observations_foreign;
-    r.statuses += s.statuses;
-    r.actions += s.actions;
-    r.formations += s.formations;
-    r.experiences += s.experiences;
-    r.proposals += s.proposals;
-    r.policies += s.policies;
+    r += s;
     r.cpu_us_per_slot += s.cpu_s * 1e6 / slots;
     if (!s.took_us.empty()) timed = &s;
   }

@@ -45,12 +45,8 @@ struct SlotFloorFlow {
   int critic_floats = 0;
 };
 
-struct SlotFloorResult {
-  double slot_us_p50 = 0;
-  double slot_us_p99 = 0;
-  double slots_per_s = 0;  // over the timed slots
-  int slots = 0;           // timed slots (10 more are stepped first, as warm-up)
-  // Samples taken, all slots: what the flow must deliver is known in closed form (the test).
+// Samples taken, all slots: what the flow must deliver is known in closed form (the test).
+struct SlotFloorTaken {
   long observations = 0;          // by the UAVs, each its own only
   long observations_foreign = 0;  // by a UAV, addressed to another (the partitions keep it 0)
   long statuses = 0;              // by the BS
@@ -59,6 +55,25 @@ struct SlotFloorResult {
   long experiences = 0;           // by the BS (training flow)
   long proposals = 0;             // by the UAVs, their peers' (training flow)
   long policies = 0;              // by the UAVs, each its own (training flow)
+
+  SlotFloorTaken& operator+=(const SlotFloorTaken& o) {
+    observations += o.observations;
+    observations_foreign += o.observations_foreign;
+    statuses += o.statuses;
+    actions += o.actions;
+    formations += o.formations;
+    experiences += o.experiences;
+    proposals += o.proposals;
+    policies += o.policies;
+    return *this;
+  }
+};
+
+struct SlotFloorResult : SlotFloorTaken {
+  double slot_us_p50 = 0;
+  double slot_us_p99 = 0;
+  double slots_per_s = 0;  // over the timed slots
+  int slots = 0;           // timed slots (10 more are stepped first, as warm-up)
   // CPU time of every thread of the participants' processes over the timed slots, a slot.
   double cpu_us_per_slot = 0;
 };
@@ -69,13 +84,11 @@ struct SlotFloorResult {
 SlotFloorResult measure_slot_floor(const DdsConfig& dds, int uavs, int slots,
                                    const SlotFloorFlow& flow = {});
 
-// What one participant of the floor took (its counters of SlotFloorResult), the CPU time its
+// What one participant of the floor took (its SlotFloorTaken), the CPU time its
 // process spent from its first sample of the first timed slot to its last answer (the env: the
 // timed slots) and, for the env, the time of every slot stepped (warm-up included) and the timed
 // slots' wall time.
-struct SlotFloorShare {
-  long observations = 0, observations_foreign = 0, statuses = 0, actions = 0, formations = 0;
-  long experiences = 0, proposals = 0, policies = 0;
+struct SlotFloorShare : SlotFloorTaken {
   double cpu_s = 0;
   std::vector<double> took_us;
   double timed_s = 0;
